@@ -1,0 +1,23 @@
+//! Magnetics kernels and device models of hevis.
+//!
+//! The crate is layered bottom-up, and every layer is usable on its own:
+//!
+//! - [`elliptic`]: Bulirsch's generalized complete elliptic integral `cel` and Legendre's
+//!   K, E, Pi (thesis eq 5.9), scalar and batched;
+//! - [`field`]: the field of an axially polarized cylinder, an ideal solenoid, a ring and a thick
+//!   coil (Derby and Olbert 2010; thesis eqs 5.1-5.8);
+//! - [`force`]: the axial force between coaxial cylinders, rings and thick coils (Robertson et
+//!   al. 2011; thesis eqs 5.10-5.16 with the prefactor corrected), and the mutual and self
+//!   inductance of coaxial coils.
+//!
+//! Kernels are pure functions of SI inputs (m, T, A) with no allocation; the geometry types that
+//! validate user input return [`GeometryError`].
+#![deny(missing_docs)]
+
+pub mod elliptic;
+pub mod error;
+
+pub use error::GeometryError;
+
+/// Vacuum permeability `mu0 = 4 pi 1e-7` H/m, the value the thesis uses (eq 5.11).
+pub const MU0: f64 = 4.0e-7 * core::f64::consts::PI;

@@ -1,0 +1,10 @@
+//! hevis: a design-space explorer for hybrid electromagnetic vibration isolation systems.
+//!
+//! This crate is a thin facade over the workspace members, so that downstream code and the
+//! top-level cross-crate tests (`tests/`) and benchmarks (`benches/`) can name one crate:
+//!
+//! - [`magnetics`]: elliptic integrals, the field of cylinders and solenoids, and the axial
+//!   force between coaxial magnets and coils.
+#![deny(missing_docs)]
+
+pub use hevis_magnetics as magnetics;
