@@ -36,15 +36,14 @@
 //! value, cancel).
 //!
 //! # Speed
-//! The iteration converges quadratically; the stopping test `|g - k| <= g * 2^-27` is one step
-//! before full double precision, so the step it takes after the test lands on the limit. The
-//! iteration count depends only on `kc` (five to six steps for `kc` in `[0.01, 1]`), which is what
-//! lets [`cel_batch`] run a whole chunk of lanes through a fixed count without per-lane branches.
+//! The iteration converges quadratically. It stops as soon as the scaled means agree to
+//! `δ <= 2.5e-6` and finishes with the closed-form second-order expansion of the remaining
+//! integral (exact to `O(δ³)`), which saves about two square roots against Bulirsch's finish:
+//! one to three steps for `kc` in `[0.01, 1]`. Each step costs one square root and, per integral,
+//! one reciprocal. The step count depends only on `kc`, which is what lets [`cel_batch`] run a
+//! whole chunk of lanes through a fixed count without per-lane branches.
 
 use core::f64::consts::FRAC_PI_2;
-
-/// Stopping tolerance of the scaled AGM: quadratic convergence squares it on the final step.
-const AGM_TOLERANCE: f64 = 7.450_580_596_923_828e-9; // 2^-27
 
 /// Bulirsch's generalized complete elliptic integral `cel(kc, p, c, s)` (thesis eq 5.9).
 ///
@@ -72,7 +71,11 @@ fn cel_special(kc: f64, p: f64, c: f64, s: f64) -> f64 {
         // φ -> pi/2 - φ swaps the roles of cos and sin.
         if p == 0.0 {
             // cel(kc, 0, c, s) with s = 0 is c K(kc); otherwise divergent.
-            return if s == 0.0 { c * cel(kc, 1.0, 1.0, 1.0) } else { f64::INFINITY.copysign(s) };
+            return if s == 0.0 {
+                c * cel(kc, 1.0, 1.0, 1.0)
+            } else {
+                f64::INFINITY.copysign(s)
+            };
         }
         return cel(1.0 / kc, 1.0 / p, s, c) / (kc * p);
     }
@@ -86,7 +89,11 @@ fn cel_special(kc: f64, p: f64, c: f64, s: f64) -> f64 {
     }
     // 0 < kc <= 1 here, so p is 0 or infinite, or c or s is infinite.
     if p == 0.0 {
-        return if s == 0.0 { c * cel_core(kc, 1.0, 1.0, 1.0) } else { f64::INFINITY.copysign(s) };
+        return if s == 0.0 {
+            c * cel_core(kc, 1.0, 1.0, 1.0)
+        } else {
+            f64::INFINITY.copysign(s)
+        };
     }
     if p.is_infinite() {
         // The integrand vanishes except at φ = 0, where it is bounded: the integral tends to 0.
@@ -116,8 +123,18 @@ fn cos_over_quadratic(p: f64) -> f64 {
     }
 }
 
-/// The state of Bulirsch's iteration for one characteristic, after its prelude: the running
-/// numerator coefficients `cc`, `ss` and the characteristic `pp`.
+/// The iteration stops once `δ = ((g - k)/(g + k))² <= DELTA_MAX`, where `g`, `k` are the
+/// scaled arithmetic and geometric means: the finish below is exact to `O(δ³)`, so this is
+/// below `2e-17` relative. (Bulirsch's own finish is exact to `O(δ)` and needs two more
+/// square roots for typical moduli.)
+const DELTA_MAX: f64 = 2.5e-6;
+
+/// A safety bound on Landen steps; the slowest modulus, `kc = 1e-300`, needs 9.
+const MAX_STEPS: usize = 64;
+
+/// `(c cos² + s sin²)/(cos² + p sin²)` integrated against `1/sqrt(cos² + kc² sin²)` is carried
+/// through Bulirsch's Landen iteration as the running numerator coefficients `cc`, `ss` and the
+/// square-rooted characteristic `pp`.
 #[derive(Clone, Copy)]
 struct Lane {
     pp: f64,
@@ -126,70 +143,88 @@ struct Lane {
 }
 
 impl Lane {
-    /// The prelude that maps any nonzero `p` onto a positive square-rooted characteristic.
+    /// The prelude (which maps any nonzero `p` onto a positive characteristic) and the first
+    /// Landen step, for `0 < kc <= 1`.
     #[inline(always)]
-    fn new(kc: f64, p: f64, c: f64, s: f64) -> Lane {
-        if p > 0.0 {
+    fn start(kc: f64, p: f64, c: f64, s: f64) -> Lane {
+        let (pp, cc, ss, r) = if p > 0.0 {
             let pp = p.sqrt();
-            Lane { pp, cc: c, ss: s / pp }
+            let r = 1.0 / pp;
+            (pp, c, s * r, r)
         } else {
             // Principal value: Bulirsch's transformation to the positive characteristic
             // (kc² - p) / (1 - p).
             let f = kc * kc;
             let q = (1.0 - f) * (s - c * p);
-            let g = 1.0 - p;
-            let pp = ((f - p) / g).sqrt();
-            let cc = (c - s) / g;
-            Lane { pp, cc, ss: -q / (g * g * pp) + cc * pp }
+            let inv_g = 1.0 / (1.0 - p);
+            let pp = ((f - p) * inv_g).sqrt();
+            let r = 1.0 / pp;
+            let cc = (c - s) * inv_g;
+            (pp, cc, -q * inv_g * inv_g * r + cc * pp, r)
+        };
+        Lane::first_step(kc, pp, cc, ss, r)
+    }
+
+    /// The first step from `(pp, cc, ss)` with `r = 1/pp`.
+    #[inline(always)]
+    fn first_step(kc: f64, pp: f64, cc: f64, ss: f64, r: f64) -> Lane {
+        let g = kc * r;
+        Lane {
+            pp: pp + g,
+            cc: cc + ss * r,
+            ss: 2.0 * (ss + cc * g),
         }
     }
 
-    /// A lane for `p > 0` given `sqrt(p)` directly.
-    #[inline(always)]
-    fn with_sqrt_p(sqrt_p: f64, c: f64, s: f64) -> Lane {
-        Lane { pp: sqrt_p, cc: c, ss: s / sqrt_p }
-    }
-
-    /// One Landen step with AGM values `k` (geometric) and `kk` (their product with the mean).
+    /// One Landen step with `kk`, the product of the scaled geometric and arithmetic means.
     #[inline(always)]
     fn step(&mut self, kk: f64) {
+        let r = 1.0 / self.pp;
         let f = self.cc;
-        self.cc += self.ss / self.pp;
-        let g = kk / self.pp;
+        self.cc += self.ss * r;
+        let g = kk * r;
         self.ss = 2.0 * (self.ss + f * g);
         self.pp += g;
     }
 
+    /// The value once the means agree to `δ = ((g - k)/em)²`, `em = g + k`.
+    ///
+    /// At that point the remaining integral is exactly `cel(sqrt(1 - δ), P, C, S)` with
+    /// `sqrt(P) = pp/em`, `C = cc/em`, `S = ss pp/em³`; expanding
+    /// `1/sqrt(1 - δ sin²) = 1 + δ sin²/2 + 3 δ² sin⁴/8 + ...` and integrating each term in
+    /// closed form gives, with `u = 1/(em + pp)`,
+    /// `(pi/(2 em)) [(ss + cc em) u + (δ/4)(cc + (ss - cc pp)(pp + 2 em) u²)
+    ///  + (3δ²/64)(3 cc + (ss - cc pp)(3 pp² + 9 pp em + 8 em²) u³)]`.
     #[inline(always)]
-    fn finish(&self, em: f64) -> f64 {
-        FRAC_PI_2 * (self.ss + self.cc * em) / (em * (em + self.pp))
+    fn finish(&self, em: f64, g_minus_k: f64) -> f64 {
+        let Lane { pp, cc, ss } = *self;
+        let w = 1.0 / (em * (em + pp));
+        let u = em * w;
+        let inv_em = (em + pp) * w;
+        let t = g_minus_k * inv_em;
+        let delta = t * t;
+        let tail = ss - cc * pp;
+        let first = cc + tail * (pp + 2.0 * em) * u * u;
+        let second = 3.0 * cc + tail * ((3.0 * pp + 9.0 * em) * pp + 8.0 * em * em) * u * u * u;
+        let value = (ss + cc * em) * u + delta * (0.25 * first + delta * (3.0 / 64.0) * second);
+        FRAC_PI_2 * inv_em * value
     }
 }
 
-/// The iteration for `0 < kc <= 1` and finite nonzero `p`.
-#[inline(always)]
-fn cel_core(kc: f64, p: f64, c: f64, s: f64) -> f64 {
-    let mut lane = Lane::new(kc, p, c, s);
-    let em = agm_run(kc, core::slice::from_mut(&mut lane));
-    lane.finish(em)
-}
-
-/// Runs the scaled AGM of `(1, kc)` to convergence, advancing every lane (each with its own
-/// characteristic and numerator) through the same steps; returns the final mean `em`.
+/// Runs the Landen/AGM iteration of modulus `kc` until the means agree to [`DELTA_MAX`],
+/// advancing every lane (already past its first step) through the same steps; returns the final
+/// scaled mean `em` and the last difference `g - k` for the finish.
 ///
-/// Sharing the AGM is what lets the field and force kernels get several integrals of one modulus
-/// from a single iteration: the square roots are shared, only the divisions are per lane.
+/// Sharing the iteration is what lets the field and force kernels get several integrals of one
+/// modulus at the cost of one: the square roots are shared, only a reciprocal is per lane.
 #[inline(always)]
-fn agm_run(kc: f64, lanes: &mut [Lane]) -> f64 {
+fn landen<const N: usize>(kc: f64, lanes: &mut [Lane; N]) -> (f64, f64) {
     let mut k = kc;
-    let mut em = 1.0;
-    for lane in lanes.iter_mut() {
-        lane.step(k);
-    }
-    let mut g = em;
-    em += k;
-    let mut kk = k;
-    while (g - k).abs() > g * AGM_TOLERANCE {
+    let mut g = 1.0;
+    let mut em = 1.0 + kc;
+    let mut kk = kc;
+    let mut steps = 0;
+    while (g - k) * (g - k) > DELTA_MAX * em * em && steps < MAX_STEPS {
         k = 2.0 * kk.sqrt();
         kk = k * em;
         for lane in lanes.iter_mut() {
@@ -197,11 +232,20 @@ fn agm_run(kc: f64, lanes: &mut [Lane]) -> f64 {
         }
         g = em;
         em += k;
+        steps += 1;
     }
-    em
+    (em, g - k)
 }
 
-/// Two integrals `cel(kc, pa, ca, sa)` and `cel(kc, pb, cb, sb)` of one modulus from one AGM
+/// The iteration for `0 < kc <= 1` and finite nonzero `p`.
+#[inline(always)]
+fn cel_core(kc: f64, p: f64, c: f64, s: f64) -> f64 {
+    let mut lanes = [Lane::start(kc, p, c, s)];
+    let (em, gk) = landen(kc, &mut lanes);
+    lanes[0].finish(em, gk)
+}
+
+/// Two integrals `cel(kc, pa, ca, sa)` and `cel(kc, pb, cb, sb)` of one modulus from one
 /// iteration, for `0 < kc <= 1` and `pa, pb > 0` given by their square roots.
 ///
 /// This is the building block of the force kernel, which needs two characteristics of the same
@@ -216,9 +260,14 @@ pub(crate) fn cel_pair_positive(
     cb: f64,
     sb: f64,
 ) -> (f64, f64) {
-    let mut lanes = [Lane::with_sqrt_p(sqrt_pa, ca, sa), Lane::with_sqrt_p(sqrt_pb, cb, sb)];
-    let em = agm_run(kc, &mut lanes);
-    (lanes[0].finish(em), lanes[1].finish(em))
+    let ra = 1.0 / sqrt_pa;
+    let rb = 1.0 / sqrt_pb;
+    let mut lanes = [
+        Lane::first_step(kc, sqrt_pa, ca, sa * ra, ra),
+        Lane::first_step(kc, sqrt_pb, cb, sb * rb, rb),
+    ];
+    let (em, gk) = landen(kc, &mut lanes);
+    (lanes[0].finish(em, gk), lanes[1].finish(em, gk))
 }
 
 /// `∫ (cos²φ - sin²φ) / sqrt(cos²φ + kc² sin²φ) dφ = cel(kc, 1, 1, -1)` together with a second
@@ -237,23 +286,17 @@ pub(crate) fn cel_p1_cos2_minus_sin2(
     c: f64,
     s: f64,
 ) -> (f64, f64) {
-    // Lane a (p = 1, c = 1, s = -1) after the first step, written exactly.
-    let mut a = Lane { pp: 1.0 + kc, cc: 0.0, ss: -2.0 * one_minus_kc };
-    let mut b = Lane::with_sqrt_p(q, c, s);
-    b.step(kc);
-    let mut k = kc;
-    let mut g = 1.0;
-    let mut em = 1.0 + kc;
-    let mut kk = kc;
-    while (g - k).abs() > g * AGM_TOLERANCE {
-        k = 2.0 * kk.sqrt();
-        kk = k * em;
-        a.step(kk);
-        b.step(kk);
-        g = em;
-        em += k;
-    }
-    (a.finish(em), b.finish(em))
+    let r = 1.0 / q;
+    let mut lanes = [
+        Lane {
+            pp: 1.0 + kc,
+            cc: 0.0,
+            ss: -2.0 * one_minus_kc,
+        },
+        Lane::first_step(kc, q, c, s * r, r),
+    ];
+    let (em, gk) = landen(kc, &mut lanes);
+    (lanes[0].finish(em, gk), lanes[1].finish(em, gk))
 }
 
 /// Complete elliptic integral of the first kind `K(m)`, parameter `m = k²` (`m <= 1`).
@@ -370,7 +413,9 @@ fn cel_batch_generic(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out: &mut [f64
             lanes(&p[range.clone()]),
             lanes(&c[range.clone()]),
             lanes(&s[range]),
-            chunk.first_chunk_mut().expect("chunks_exact_mut yields BATCH_LANES"),
+            chunk
+                .first_chunk_mut()
+                .expect("chunks_exact_mut yields BATCH_LANES"),
         );
     }
     for (j, o) in out_tail.iter_mut().enumerate() {
@@ -384,15 +429,15 @@ fn lanes(x: &[f64]) -> &[f64; BATCH_LANES] {
     x.first_chunk().expect("a chunk of BATCH_LANES")
 }
 
-/// Number of AGM steps after the first that `cel_core` takes for modulus `kc` in `(0, 1]`.
+/// Landen steps (after the first) that [`landen`] takes for modulus `kc` in `(0, 1]`.
 #[inline(always)]
-fn agm_steps(kc: f64) -> u32 {
+fn landen_steps(kc: f64) -> usize {
     let mut k = kc;
-    let mut em = 1.0 + kc;
     let mut g = 1.0;
+    let mut em = 1.0 + kc;
     let mut kk = kc;
     let mut steps = 0;
-    while (g - k).abs() > g * AGM_TOLERANCE {
+    while (g - k) * (g - k) > DELTA_MAX * em * em && steps < MAX_STEPS {
         k = 2.0 * kk.sqrt();
         kk = k * em;
         g = em;
@@ -412,9 +457,9 @@ fn cel_chunk(
 ) {
     // Branch-free prelude: fold |kc| > 1 onto 1/|kc|, map p < 0 onto its positive equivalent,
     // and park irregular lanes on harmless values (they are recomputed below).
-    let mut k0 = [0.0; BATCH_LANES];
-    let mut scale = [0.0; BATCH_LANES];
-    let mut pp = [0.0; BATCH_LANES];
+    let mut k0 = [1.0; BATCH_LANES];
+    let mut scale = [1.0; BATCH_LANES];
+    let mut pp = [1.0; BATCH_LANES];
     let mut cc = [0.0; BATCH_LANES];
     let mut ss = [0.0; BATCH_LANES];
     let mut irregular = [false; BATCH_LANES];
@@ -424,52 +469,75 @@ fn cel_chunk(
             || !(c[i].is_finite() && s[i].is_finite());
         irregular[i] = bad;
         let flip = a > 1.0;
-        let k = if bad { 1.0 } else if flip { 1.0 / a } else { a };
-        let pi = if bad { 1.0 } else if flip { 1.0 / p[i] } else { p[i] };
+        let k = if bad {
+            1.0
+        } else if flip {
+            1.0 / a
+        } else {
+            a
+        };
+        let pi = if bad {
+            1.0
+        } else if flip {
+            1.0 / p[i]
+        } else {
+            p[i]
+        };
         let (ci, si) = if flip { (s[i], c[i]) } else { (c[i], s[i]) };
         scale[i] = if flip && !bad { 1.0 / (a * p[i]) } else { 1.0 };
         // Both branches of the prelude, then a select: no data-dependent branch.
         let sqrt_pos = pi.abs().sqrt();
         let f = k * k;
         let q = (1.0 - f) * (si - ci * pi);
-        let g = 1.0 - pi;
-        let pp_neg = ((f - pi) / g).sqrt();
-        let cc_neg = (ci - si) / g;
-        let ss_neg = -q / (g * g * pp_neg) + cc_neg * pp_neg;
+        let inv_g = 1.0 / (1.0 - pi);
+        let pp_neg = ((f - pi) * inv_g).sqrt();
+        let cc_neg = (ci - si) * inv_g;
         let positive = pi > 0.0;
-        pp[i] = if positive { sqrt_pos } else { pp_neg };
-        cc[i] = if positive { ci } else { cc_neg };
-        ss[i] = if positive { si / sqrt_pos } else { ss_neg };
+        let p0 = if positive { sqrt_pos } else { pp_neg };
+        let r = 1.0 / p0;
+        let c0 = if positive { ci } else { cc_neg };
+        let s0 = if positive {
+            si * r
+        } else {
+            -q * inv_g * inv_g * r + cc_neg * pp_neg
+        };
+        let g = k * r;
+        pp[i] = p0 + g;
+        cc[i] = c0 + s0 * r;
+        ss[i] = 2.0 * (s0 + c0 * g);
         k0[i] = k;
     }
     let k_min = k0.iter().copied().fold(1.0, f64::min);
-    let steps = agm_steps(k_min);
+    let steps = landen_steps(k_min);
 
     let mut k = k0;
-    let mut em = [1.0; BATCH_LANES];
+    let mut g = [1.0; BATCH_LANES];
+    let mut em = [0.0; BATCH_LANES];
     let mut kk = k0;
     for i in 0..BATCH_LANES {
-        let f = cc[i];
-        cc[i] += ss[i] / pp[i];
-        let g = k[i] / pp[i];
-        ss[i] = 2.0 * (ss[i] + f * g);
-        pp[i] += g;
-        em[i] += k[i];
+        em[i] = 1.0 + k0[i];
     }
     for _ in 0..steps {
         for i in 0..BATCH_LANES {
             k[i] = 2.0 * kk[i].sqrt();
             kk[i] = k[i] * em[i];
+            let r = 1.0 / pp[i];
             let f = cc[i];
-            cc[i] += ss[i] / pp[i];
-            let g = kk[i] / pp[i];
-            ss[i] = 2.0 * (ss[i] + f * g);
-            pp[i] += g;
+            cc[i] += ss[i] * r;
+            let gi = kk[i] * r;
+            ss[i] = 2.0 * (ss[i] + f * gi);
+            pp[i] += gi;
+            g[i] = em[i];
             em[i] += k[i];
         }
     }
     for i in 0..BATCH_LANES {
-        out[i] = scale[i] * FRAC_PI_2 * (ss[i] + cc[i] * em[i]) / (em[i] * (em[i] + pp[i]));
+        let lane = Lane {
+            pp: pp[i],
+            cc: cc[i],
+            ss: ss[i],
+        };
+        out[i] = scale[i] * lane.finish(em[i], g[i] - k[i]);
     }
     for i in 0..BATCH_LANES {
         if irregular[i] {
@@ -513,8 +581,11 @@ mod tests {
 
     #[test]
     fn reciprocal_modulus_symmetry() {
-        for &(kc, p, c, s) in &[(3.0, 0.4, 1.0, -2.0), (1e10, 2.0, 0.5, 0.25), (7.0, -3.0, 1.0, 1.0)]
-        {
+        for &(kc, p, c, s) in &[
+            (3.0, 0.4, 1.0, -2.0),
+            (1e10, 2.0, 0.5, 0.25),
+            (7.0, -3.0, 1.0, 1.0),
+        ] {
             let direct = cel(kc, p, c, s);
             let mapped = cel(1.0 / kc, 1.0 / p, s, c) / (kc * p);
             assert!(close(direct, mapped, 1e-15), "{kc} {p}");
@@ -542,7 +613,11 @@ mod tests {
         for i in 0..203 {
             let t = i as f64;
             kc.push(10f64.powf(-3.0 + 6.0 * ((t * 0.618).fract())));
-            p.push(if i % 3 == 0 { -(t + 1.0) * 0.37 } else { (t + 1.0) * 0.11 });
+            p.push(if i % 3 == 0 {
+                -(t + 1.0) * 0.37
+            } else {
+                (t + 1.0) * 0.11
+            });
             c.push((t * 0.3).sin());
             s.push((t * 0.7).cos());
         }

@@ -14,9 +14,14 @@
 //! validate user input return [`GeometryError`].
 #![deny(missing_docs)]
 
+pub mod body;
 pub mod elliptic;
 pub mod error;
+pub mod field;
+pub mod force;
+pub mod quadrature;
 
+pub use body::{Body, Coil, Magnet};
 pub use error::GeometryError;
 
 /// Vacuum permeability `mu0 = 4 pi 1e-7` H/m, the value the thesis uses (eq 5.11).

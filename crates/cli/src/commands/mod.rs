@@ -1,0 +1,22 @@
+//! One module per command; each maps parsed flags onto library calls and writes a table.
+
+pub mod field;
+pub mod force;
+pub mod kernel;
+
+use crate::UsageError;
+
+/// Rejects a non-finite flag value, naming the flag.
+pub(crate) fn finite(flag: &str, value: f64) -> Result<f64, UsageError> {
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err(UsageError(format!("{flag} {value} is not a finite number")))
+    }
+}
+
+/// A Gauss-Legendre rule of the requested order, or a usage error naming `--order`.
+pub(crate) fn rule(order: usize) -> Result<hevis_magnetics::quadrature::GaussLegendre, UsageError> {
+    hevis_magnetics::quadrature::GaussLegendre::new(order)
+        .map_err(|e| UsageError(format!("--order {order}: {e}")))
+}

@@ -1,0 +1,309 @@
+//! Axial force between coaxial magnets and coils, and the inductance of coaxial coils.
+//!
+//! # The face-pair kernel
+//! A uniformly polarized cylinder (polarization `J`, tesla) is, for its external field, a pair
+//! of end faces carrying surface charge `±J/mu0`; a thin solenoid of `N` turns, height `h`,
+//! current `I` is the same cylinder with `J = mu0 N I / h` (CONVENTIONS.md). Robertson, Cazzolato
+//! and Zander (IEEE Trans. Magn. 47, 2011; thesis eqs 5.10-5.16) give the axial force between two
+//! coaxial cylinders of radii `R1`, `R2` as a signed sum over their four face pairs. With the
+//! prefactor corrected (ERRATA.md: the printed `J1 J2 / (4 mu0)` is half the value that the
+//! dipole far field and the charge integral require), the force on body 2, centred `dz` above
+//! body 1, is
+//!
+//! ```text
+//! F = -(J1 J2 / (2 mu0)) Σ_faces s1 s2 W(R1, R2, z2f - z1f),     s = +1 top face, -1 bottom
+//! ```
+//!
+//! where `W = d1 d2 d3 f_e` in the thesis's notation. Expanding the thesis's
+//! `f_e = K - E/d2 + (d1²/d3² - 1) Pi(d4/(1 - d2) | d4)` around `Pi = K + n cel(kc, 1 - n, 0, 1)`
+//! cancels its leading terms analytically and leaves a form with no cancellation at coplanar
+//! faces (`d1 -> 0`) and no singular characteristic at equal radii (`d2 -> 1`):
+//!
+//! ```text
+//! W(R1, R2, d) = 4 R1 R2 d [cel(kc, 1, 0, 1) - cel(kc, p, 1, 0)] / d3
+//! d3² = (R1 + R2)² + d²,  D = (R1 - R2)² + d²,  kc = sqrt(D) / d3,
+//! sqrt(p) = (R1 + R2) kc / |R1 - R2|
+//! ```
+//!
+//! Every quantity comes from the geometry directly: `1 - m = kc²` is `D/d3²` and `d2 - 1` is
+//! `(R1 - R2)²/d²`, never a difference of nearly equal numbers. `W` is odd and continuous in `d`,
+//! `W(0) = 0`, and at equal radii the second integral vanishes (`p = ∞`). Both integrals share one
+//! AGM iteration ([`crate::elliptic`]).
+//!
+//! # Which force: touching and nested bodies
+//! The charge integral of two face disks jumps by `4 pi² min(R1, R2)²` as one face passes
+//! through the other's plane; `W` is its continuous part. For bodies whose volumes do not
+//! intersect the jump terms cancel in the signed sum and `W` gives the force, including the
+//! touching limit (a face of one body in the plane of the other's). For bodies nested radially
+//! with overlapping z ranges (a coil around its own magnet), `W` gives the force on the
+//! equivalent surface currents, which is the Lorentz force on a coil (a coil links `B`, not
+//! `mu0 H`) and, through the cancellation of the fictitious inner faces, the force between ring
+//! magnets. Bodies whose volumes intersect are rejected by [`axial_force`].
+//!
+//! # Rings and thick coils
+//! A ring magnet is its outer cylinder minus its inner one. A thick coil is the radial integral
+//! of thin sheets with `J = mu0 N I / (h (r_o - r_i))` per unit radius, evaluated with a
+//! Gauss-Legendre rule of configurable order. The integrand has a kink where the sheet radius
+//! crosses the other body's radius, so the radial intervals are split there (and, for two
+//! coils, the inner integral at each outer node), which keeps the rule's spectral convergence.
+//! The pair is always integrated in one canonical order, so swapping the bodies negates the
+//! force exactly (Newton's third law to rounding).
+//!
+//! # Accuracy
+//! Relative error at most `1e-12` against an independent magnetic-charge integral in mpmath
+//! (`tests/data/force_pairs.csv`) for separated, touching and nested bodies; the dipole limit
+//! `F = -3 mu0 m1 m2 / (2 pi z⁴)` far away. The signed face sum loses about
+//! `(distance/size)²` ulps to cancellation far from the bodies (the dipole force falls off
+//! faster than each face term).
+
+use crate::body::{check_disjoint, Body, Radial};
+use crate::elliptic::cel_pair_positive;
+use crate::quadrature::GaussLegendre;
+use crate::{GeometryError, MU0};
+
+/// The default Gauss-Legendre order of a thick coil's radial integral (per split interval).
+pub const DEFAULT_COIL_ORDER: usize = 8;
+
+/// The continuous face-pair function `W(R1, R2, d)` (m²) of the Robertson force formula.
+///
+/// Odd in `d`, symmetric in `(R1, R2)`, `W(R1, R2, 0) = 0`, `W -> ±pi min(R1, R2)²` as
+/// `d -> ±∞`; zero when either radius is zero.
+#[inline]
+pub fn face_pair(r1: f64, r2: f64, d: f64) -> f64 {
+    if d == 0.0 || r1 == 0.0 || r2 == 0.0 {
+        return 0.0;
+    }
+    let sum = r1 + r2;
+    let diff = r1 - r2;
+    let d_sq = d * d;
+    let d3_sq = sum * sum + d_sq;
+    let d3 = d3_sq.sqrt();
+    let near = (diff * diff + d_sq).sqrt();
+    let kc = near / d3;
+    let integrals = if diff == 0.0 {
+        // p = ∞: cel(kc, p, 1, 0) -> 0; lane b is given a harmless characteristic.
+        let (first, _) = cel_pair_positive(kc, 1.0, 0.0, 1.0, 1.0, 0.0, 0.0);
+        first
+    } else {
+        let sqrt_p = sum * kc / diff.abs();
+        let (first, second) = cel_pair_positive(kc, 1.0, 0.0, 1.0, sqrt_p, 1.0, 0.0);
+        first - second
+    };
+    4.0 * r1 * r2 * d * integrals / d3
+}
+
+/// Axial force (N) on cylinder 2 from cylinder 1, both uniformly polarized along z (or thin
+/// solenoids with `J = mu0 N I / h`), coaxial, body 2 centred `dz` above body 1.
+///
+/// Radii `r1`, `r2` and heights `h1`, `h2` in metres, polarizations `j1`, `j2` in tesla. Repulsion
+/// is positive. This is the raw superposition kernel: it does not check for intersecting
+/// volumes (rings and coils are built from intersecting cylinders); use [`axial_force`] for
+/// user-given bodies.
+#[inline]
+pub fn coaxial_cylinders_force(
+    r1: f64,
+    h1: f64,
+    j1: f64,
+    r2: f64,
+    h2: f64,
+    j2: f64,
+    dz: f64,
+) -> f64 {
+    j1 * j2 * unit_cylinders_force(r1, h1, r2, h2, dz)
+}
+
+/// The force of [`coaxial_cylinders_force`] for unit polarizations.
+#[inline]
+fn unit_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64) -> f64 {
+    let half_sum = 0.5 * (h1 + h2);
+    let half_diff = 0.5 * (h2 - h1);
+    let same = face_pair(r1, r2, dz + half_diff) + face_pair(r1, r2, dz - half_diff);
+    let opposite = face_pair(r1, r2, dz + half_sum) + face_pair(r1, r2, dz - half_sum);
+    -(same - opposite) / (2.0 * MU0)
+}
+
+/// Axial force (N) on `target` from `source`, after validating both and checking that their
+/// volumes do not intersect. Thick coils use the Gauss-Legendre `rule` for their radial
+/// integral. Repulsion of an upper target is positive.
+pub fn axial_force(
+    source: &Body,
+    target: &Body,
+    rule: &GaussLegendre,
+) -> Result<f64, GeometryError> {
+    source.validate()?;
+    target.validate()?;
+    check_disjoint(source, target)?;
+    Ok(body_force(source, target, rule))
+}
+
+/// The force of [`axial_force`] without validation, for models that build known-good bodies.
+pub fn body_force(source: &Body, target: &Body, rule: &GaussLegendre) -> f64 {
+    if source.canonical_key() <= target.canonical_key() {
+        ordered_force(source, target, rule)
+    } else {
+        -ordered_force(target, source, rule)
+    }
+}
+
+/// Force on `second` from `first`, integrating with `first` outermost.
+fn ordered_force(first: &Body, second: &Body, rule: &GaussLegendre) -> f64 {
+    let (_, _, h1, z1) = first.extent();
+    let (_, _, h2, z2) = second.extent();
+    let dz = z2 - z1;
+    let f = |r1: f64, r2: f64| unit_cylinders_force(r1, h1, r2, h2, dz);
+    match (first.radial(), second.radial()) {
+        (
+            Radial::Cylinders {
+                count: n1,
+                items: c1,
+            },
+            Radial::Cylinders {
+                count: n2,
+                items: c2,
+            },
+        ) => {
+            let mut total = 0.0;
+            for &(ra, ja) in &c1[..n1] {
+                for &(rb, jb) in &c2[..n2] {
+                    total += ja * jb * f(ra, rb);
+                }
+            }
+            total
+        }
+        (
+            Radial::Cylinders { count, items },
+            Radial::Spread {
+                inner,
+                outer,
+                density,
+            },
+        ) => {
+            let mut total = 0.0;
+            for &(ra, ja) in &items[..count] {
+                total += ja * density * split_integral(rule, inner, outer, &[ra], |rb| f(ra, rb));
+            }
+            total
+        }
+        (
+            Radial::Spread {
+                inner,
+                outer,
+                density,
+            },
+            Radial::Cylinders { count, items },
+        ) => {
+            let mut total = 0.0;
+            for &(rb, jb) in &items[..count] {
+                total += jb * density * split_integral(rule, inner, outer, &[rb], |ra| f(ra, rb));
+            }
+            total
+        }
+        (
+            Radial::Spread {
+                inner: a1,
+                outer: b1,
+                density: d1,
+            },
+            Radial::Spread {
+                inner: a2,
+                outer: b2,
+                density: d2,
+            },
+        ) => {
+            let outer = |ra: f64| split_integral(rule, a2, b2, &[ra], |rb| f(ra, rb));
+            d1 * d2 * split_integral(rule, a1, b1, &[a2, b2], outer)
+        }
+    }
+}
+
+/// `∫_a^b g` with the interval cut at those `breaks` that lie strictly inside it, each piece
+/// integrated by `rule`.
+fn split_integral(
+    rule: &GaussLegendre,
+    a: f64,
+    b: f64,
+    breaks: &[f64],
+    mut g: impl FnMut(f64) -> f64,
+) -> f64 {
+    let mut cuts = [a, b, b, b];
+    let mut n = 1;
+    for &x in breaks {
+        if x > a && x < b {
+            cuts[n] = x;
+            n += 1;
+        }
+    }
+    cuts[n] = b;
+    cuts[..=n].sort_unstable_by(f64::total_cmp);
+    let mut total = 0.0;
+    for w in cuts[..=n].windows(2) {
+        if w[1] > w[0] {
+            total += rule.integrate(w[0], w[1], &mut g);
+        }
+    }
+    total
+}
+
+/// Mutual inductance (H) of two coaxial circular loops of radii `a`, `b` (m), `d` apart.
+///
+/// Maxwell's formula `M = mu0 sqrt(ab) [(2/k - k) K - (2/k) E]`, `k² = 4ab / ((a + b)² + d²)`,
+/// written as `M = mu0 sqrt(ab) k cel(kc, 1, -1, 1)`, whose first Bulirsch step is done from the
+/// geometry (`1 - kc` without cancellation) so that distant loops keep full relative precision
+/// (the far limit `mu0 pi a² b² / (2 d³)` is checked in the tests). Coincident loops (`a = b`,
+/// `d = 0`) have infinite mutual inductance.
+pub fn loop_mutual_inductance(a: f64, b: f64, d: f64) -> f64 {
+    if a == 0.0 || b == 0.0 {
+        return 0.0;
+    }
+    let sum_sq = (a + b) * (a + b) + d * d;
+    let diff = a - b;
+    let near_sq = diff * diff + d * d;
+    if near_sq == 0.0 {
+        return f64::INFINITY;
+    }
+    let k = (4.0 * a * b / sum_sq).sqrt();
+    let kc = (near_sq / sum_sq).sqrt();
+    let one_minus_kc = 4.0 * a * b / sum_sq / (1.0 + kc);
+    let (c, _) = crate::elliptic::cel_p1_cos2_minus_sin2(kc, one_minus_kc, 1.0, 1.0, 1.0);
+    -MU0 * (a * b).sqrt() * k * c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dipole_far_field() {
+        let (r1, h1, r2, h2) = (0.01, 0.01, 0.007, 0.013);
+        for &z in &[0.5, 1.0, 3.0] {
+            let f = coaxial_cylinders_force(r1, h1, 1.0, r2, h2, 1.0, z);
+            let m1 = core::f64::consts::PI * r1 * r1 * h1 / MU0;
+            let m2 = core::f64::consts::PI * r2 * r2 * h2 / MU0;
+            let dipole = -3.0 * MU0 * m1 * m2 / (2.0 * core::f64::consts::PI * z.powi(4));
+            let size = (r1 + h1) / z;
+            assert!(
+                (f / dipole - 1.0).abs() < 10.0 * size * size,
+                "z={z}: {f} vs {dipole}"
+            );
+        }
+    }
+
+    #[test]
+    fn face_pair_limits() {
+        assert_eq!(face_pair(0.01, 0.02, 0.0), 0.0);
+        let far = face_pair(0.01, 0.02, 1e3);
+        assert!((far / (core::f64::consts::PI * 1e-4) - 1.0).abs() < 1e-9);
+        let eq = face_pair(0.01, 0.01, 1e-3);
+        let near_eq = face_pair(0.01, 0.01 * (1.0 + 1e-13), 1e-3);
+        assert!((eq - near_eq).abs() < 1e-11 * eq.abs());
+        assert_eq!(face_pair(0.01, 0.02, -0.003), -face_pair(0.01, 0.02, 0.003));
+    }
+
+    #[test]
+    fn maxwell_far_limit() {
+        let (a, b, d) = (0.01, 0.02, 10.0);
+        let m = loop_mutual_inductance(a, b, d);
+        let far = MU0 * core::f64::consts::PI * a * a * b * b / (2.0 * d * d * d);
+        assert!((m / far - 1.0).abs() < 1e-5, "{m} {far}");
+    }
+}
