@@ -211,65 +211,41 @@ fn face_terms(a: f64, r: f64, zf: f64) -> (f64, f64) {
 /// Exterior multipole expansion of the unit-polarization cylinder (valid beyond its bounding
 /// sphere; used beyond [`FAR_FIELD_RADII`] of it).
 ///
-/// The face charges `±1/mu0` have axial multipole moments only of odd order `l`; with
-/// `A_l = (1/2) Σ_k (-1)^k l! / (4^k (k!)² (l - 2k)!) a^(2k+2) b^(l-2k) / (k + 1)`, the scalar
-/// potential is `Σ A_l P_l(cos θ) / R^(l+1)` and
-/// `B_z = Σ A_l (l + 1) P_{l+1}(cos θ) / R^(l+2)`, `B_r = Σ A_l sin θ P'_{l+1}(cos θ) / R^(l+2)`.
+/// With the axial moments `q_l` of [`crate::moments`] (odd `l` only) and
+/// `A_l = mu0 q_l / (4 pi)`, the scalar potential is `Σ A_l P_l(cos θ) / R^(l+1)` and
+/// `B_z = Σ A_l (l + 1) P_{l+1}(cos θ) / R^(l+2)`, `B_r = Σ A_l sin θ P'_{l+1}(cos θ) / R^(l+2)`,
+/// summed until a term's bound falls below `1e-17` of the sum.
 fn multipole_field(a: f64, b: f64, r: f64, z: f64) -> (f64, f64) {
     let distance = (r * r + z * z).sqrt();
     let bound = (a * a + b * b).sqrt();
-    let (an, bn) = (a / bound, b / bound);
+    let moments = crate::moments::cylinder_moments(a, b, bound);
     let u = z / distance;
     let sin_theta = r / distance;
     let ratio = bound / distance;
-    let mut scale = ratio * ratio * ratio; // (bound/R)^(l+2) for l = 1
     let ratio_sq = ratio * ratio;
-    // Legendre P_j(u) and P'_j(u) for j = l + 1, advanced two orders per term.
+    let mut scale = ratio * ratio_sq * 0.25 * FRAC_1_PI; // (bound/R)^(l+2) / (4 pi), l = 1
+                                                         // Legendre P_j(u) and P'_j(u) for j = l + 1, advanced by the three-term recurrence.
     let (mut p_prev, mut p_cur) = (1.0, u); // P_0, P_1
     let (mut dp_prev, mut dp_cur) = (0.0, 1.0); // P'_0, P'_1
     let mut j = 1usize;
-    let advance =
-        |j: &mut usize, p_prev: &mut f64, p_cur: &mut f64, dp_prev: &mut f64, dp_cur: &mut f64| {
-            let jf = *j as f64;
-            let p_next = ((2.0 * jf + 1.0) * u * *p_cur - jf * *p_prev) / (jf + 1.0);
-            let dp_next = *dp_prev + (2.0 * jf + 1.0) * *p_cur;
-            *p_prev = *p_cur;
-            *p_cur = p_next;
-            *dp_prev = *dp_cur;
-            *dp_cur = dp_next;
-            *j += 1;
-        };
     let (mut br, mut bz) = (0.0, 0.0);
-    let mut l = 1usize;
-    let an_sq = an * an;
-    while l <= 199 {
-        // Moment A_l in units of bound^(l+2).
-        let mut coefficient = 1.0; // (-1)^k l! / (4^k (k!)² (l-2k)!) at k = 0
-        let mut a_power = an_sq;
-        let mut moment = 0.0;
-        for k in 0..=(l / 2) {
-            let b_power = bn.powi((l - 2 * k) as i32);
-            moment += coefficient * a_power * b_power / (k as f64 + 1.0);
-            let lk = (l - 2 * k) as f64;
-            coefficient *= -lk * (lk - 1.0) / (4.0 * (k as f64 + 1.0) * (k as f64 + 1.0));
-            a_power *= an_sq;
-        }
-        moment *= 0.5;
-        // P_{l+1}, P'_{l+1}
+    for (i, &moment) in moments.iter().enumerate() {
+        let l = 2 * i + 1;
         while j < l + 1 {
-            advance(&mut j, &mut p_prev, &mut p_cur, &mut dp_prev, &mut dp_cur);
+            let jf = j as f64;
+            let p_next = ((2.0 * jf + 1.0) * u * p_cur - jf * p_prev) / (jf + 1.0);
+            let dp_next = dp_prev + (2.0 * jf + 1.0) * p_cur;
+            (p_prev, p_cur) = (p_cur, p_next);
+            (dp_prev, dp_cur) = (dp_cur, dp_next);
+            j += 1;
         }
-        let term_z = moment * (l as f64 + 1.0) * p_cur * scale;
-        let term_r = moment * sin_theta * dp_cur * scale;
-        bz += term_z;
-        br += term_r;
-        if moment.abs() * (l as f64 + 2.0) * (l as f64 + 2.0) * scale
-            <= 1e-17 * (bz.abs() + br.abs())
-        {
+        bz += moment * (l as f64 + 1.0) * p_cur * scale;
+        br += moment * sin_theta * dp_cur * scale;
+        let bound_next = moment.abs() * (l as f64 + 3.0) * (l as f64 + 3.0) * scale * ratio_sq;
+        if bound_next <= 1e-17 * (bz.abs() + br.abs()) {
             break;
         }
         scale *= ratio_sq;
-        l += 2;
     }
     (br, bz)
 }

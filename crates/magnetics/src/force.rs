@@ -112,14 +112,31 @@ pub fn coaxial_cylinders_force(
     j1 * j2 * unit_cylinders_force(r1, h1, r2, h2, dz)
 }
 
+/// Beyond this many times the sum of two bodies' bounding radii, forces come from the
+/// multipole series of [`crate::moments`]: the signed face sum cancels to about
+/// `(distance/size)⁴` ulps there, the series converges like `(1/2)^order`.
+pub const FAR_FORCE_FACTOR: f64 = 2.0;
+
 /// The force of [`coaxial_cylinders_force`] for unit polarizations.
 #[inline]
 fn unit_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64) -> f64 {
+    let reach = r1.hypot(0.5 * h1) + r2.hypot(0.5 * h2);
+    if dz.abs() > FAR_FORCE_FACTOR * reach {
+        return far_cylinders_force(r1, h1, r2, h2, dz, reach);
+    }
     let half_sum = 0.5 * (h1 + h2);
     let half_diff = 0.5 * (h2 - h1);
     let same = face_pair(r1, r2, dz + half_diff) + face_pair(r1, r2, dz - half_diff);
     let opposite = face_pair(r1, r2, dz + half_sum) + face_pair(r1, r2, dz - half_sum);
     -(same - opposite) / (2.0 * MU0)
+}
+
+#[cold]
+fn far_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64, scale: f64) -> f64 {
+    use crate::moments::{cylinder_moments, far_force_from_moments};
+    let m1 = cylinder_moments(r1, 0.5 * h1, scale);
+    let m2 = cylinder_moments(r2, 0.5 * h2, scale);
+    far_force_from_moments(&m1, &m2, scale, dz)
 }
 
 /// Axial force (N) on `target` from `source`, after validating both and checking that their
@@ -150,6 +167,10 @@ fn ordered_force(first: &Body, second: &Body, rule: &GaussLegendre) -> f64 {
     let (_, _, h1, z1) = first.extent();
     let (_, _, h2, z2) = second.extent();
     let dz = z2 - z1;
+    let reach = crate::moments::bounding_radius(first) + crate::moments::bounding_radius(second);
+    if dz.abs() > FAR_FORCE_FACTOR * reach {
+        return crate::moments::far_force(first, second, dz);
+    }
     let f = |r1: f64, r2: f64| unit_cylinders_force(r1, h1, r2, h2, dz);
     match (first.radial(), second.radial()) {
         (

@@ -19,6 +19,7 @@ pub mod elliptic;
 pub mod error;
 pub mod field;
 pub mod force;
+pub mod moments;
 pub mod quadrature;
 
 pub use body::{Body, Coil, Magnet};
