@@ -11,5 +11,6 @@ pub mod commands;
 pub mod error;
 pub mod output;
 pub mod spec;
+pub mod sweep;
 
 pub use error::UsageError;

@@ -1,0 +1,118 @@
+//! The parallel evaluation loop.
+//!
+//! A run's index range is cut into blocks of [`BLOCK_ROWS`] design points. Groups of blocks are
+//! evaluated and encoded on the rayon pool (each block by one task: point, model, encoder),
+//! then handed to the writer in index order on the calling thread. Nothing a task computes
+//! depends on which thread ran it or when, so the bytes written are the same for any thread
+//! count.
+
+use super::design::Design;
+use super::sink::{Block, BlockWriter, Encoder};
+use super::{Model, Status};
+use crate::UsageError;
+use anyhow::Result;
+use rayon::prelude::*;
+use std::ops::Range;
+
+/// Design points per block (the unit of parallel work and of writing).
+pub const BLOCK_ROWS: u64 = 1024;
+
+/// Sees every row in index order on the writing thread (for summaries such as "best designs").
+pub trait Observer {
+    /// One evaluated design point.
+    fn observe(&mut self, index: u64, inputs: &[f64], outputs: &[f64], status: &Status);
+}
+
+/// What to run.
+pub struct Run<'a> {
+    /// The model.
+    pub model: &'a dyn Model,
+    /// The design.
+    pub design: &'a Design,
+    /// The design indices to evaluate (a whole sweep or one shard).
+    pub range: Range<u64>,
+    /// Whether to draw a progress bar on stderr.
+    pub progress: bool,
+}
+
+/// Checks every design point of the run against the model's cross-input rules before anything
+/// is written; the first failing point (lowest index) is reported.
+pub fn check(run: &Run) -> Result<(), UsageError> {
+    let n_inputs = run.model.inputs().len();
+    let failure = (run.range.start..run.range.end).into_par_iter().find_map_first(|index| {
+        let mut values = vec![0.0; n_inputs];
+        run.design.point(index, &mut values);
+        run.model.check(&values).err().map(|message| (index, message))
+    });
+    match failure {
+        Some((index, message)) => Err(UsageError(format!("design point {index}: {message}"))),
+        None => Ok(()),
+    }
+}
+
+/// Evaluates the run into `writer` through `encoder`; returns the number of rows written.
+pub fn execute<E: Encoder>(
+    run: &Run,
+    encoder: &E,
+    mut writer: Box<dyn BlockWriter<E::Encoded>>,
+    mut observer: Option<&mut dyn Observer>,
+) -> Result<u64> {
+    let n_inputs = run.model.inputs().len();
+    let n_outputs = run.model.outputs().len();
+    let width = n_inputs + n_outputs;
+    let total = run.range.end - run.range.start;
+    let bar = run.progress.then(|| progress_bar(total));
+    let group = BLOCK_ROWS * 4 * rayon::current_num_threads() as u64;
+    let mut start = run.range.start;
+    while start < run.range.end {
+        let end = (start + group).min(run.range.end);
+        let blocks: Vec<(Block, E::Encoded)> = block_starts(start, end)
+            .into_par_iter()
+            .map(|first| {
+                let last = (first + BLOCK_ROWS).min(end);
+                let rows = (last - first) as usize;
+                let mut block = Block { first_index: first, values: vec![f64::NAN; rows * width], status: Vec::with_capacity(rows) };
+                for (r, index) in (first..last).enumerate() {
+                    let row = &mut block.values[r * width..(r + 1) * width];
+                    let (inputs, outputs) = row.split_at_mut(n_inputs);
+                    run.design.point(index, inputs);
+                    block.status.push(run.model.evaluate(inputs, outputs));
+                }
+                let encoded = encoder.encode(&block);
+                (block, encoded)
+            })
+            .collect();
+        for (block, encoded) in blocks {
+            if let Some(obs) = observer.as_deref_mut() {
+                for r in 0..block.rows() {
+                    let row = &block.values[r * width..(r + 1) * width];
+                    obs.observe(block.first_index + r as u64, &row[..n_inputs], &row[n_inputs..], &block.status[r]);
+                }
+            }
+            writer.write(encoded)?;
+        }
+        if let Some(bar) = &bar {
+            bar.set_position(end - run.range.start);
+        }
+        start = end;
+    }
+    writer.finish()?;
+    if let Some(bar) = bar {
+        bar.finish_and_clear();
+    }
+    Ok(total)
+}
+
+fn block_starts(start: u64, end: u64) -> Vec<u64> {
+    (0..(end - start).div_ceil(BLOCK_ROWS)).map(|k| start + k * BLOCK_ROWS).collect()
+}
+
+fn progress_bar(total: u64) -> indicatif::ProgressBar {
+    let bar = indicatif::ProgressBar::with_draw_target(Some(total), indicatif::ProgressDrawTarget::stderr());
+    if let Ok(style) = indicatif::ProgressStyle::with_template(
+        "{bar:40} {pos}/{len} design points  {per_sec}  ETA {eta}",
+    ) {
+        bar.set_style(style);
+    }
+    bar
+}

@@ -1,0 +1,243 @@
+//! Parameter specs: what one flag of a sweep says about its input.
+//!
+//! ```text
+//! 0.6            a constant
+//! lin:A:B:N      N values from A to B inclusive, evenly spaced (N = 1 gives A)
+//! log:A:B:N      N values from A to B inclusive, evenly spaced in log (A, B > 0)
+//! list:A,B,C     the values given, in order
+//! ```
+//!
+//! Choice inputs take a name or `list:name1,name2`. Under a sampled design (`--sample`) a range's
+//! `A..B` is the interval the sampler draws from and `N` is ignored.
+
+use super::{InputKind, Input};
+use crate::UsageError;
+
+/// A parsed spec.
+#[derive(Clone, Debug, PartialEq)]
+pub enum ParamSpec {
+    /// One value.
+    Constant(f64),
+    /// `lin:A:B:N`.
+    Linear {
+        /// First value.
+        start: f64,
+        /// Last value.
+        end: f64,
+        /// Number of values.
+        count: usize,
+    },
+    /// `log:A:B:N`.
+    Log {
+        /// First value (positive).
+        start: f64,
+        /// Last value (positive).
+        end: f64,
+        /// Number of values.
+        count: usize,
+    },
+    /// `list:...`: explicit values (choice inputs store indices).
+    List(Vec<f64>),
+}
+
+impl ParamSpec {
+    /// Parses `text` for `input`, naming the flag in any error.
+    pub fn parse(input: &Input, text: &str) -> Result<ParamSpec, UsageError> {
+        let flag = input.flag();
+        let bad = |why: String| UsageError(format!("{flag} '{text}': {why}"));
+        let text = text.trim();
+        if let InputKind::Choice(names) = input.kind {
+            let index_of = |name: &str| {
+                names.iter().position(|n| *n == name).map(|i| i as f64).ok_or_else(|| {
+                    bad(format!("unknown value '{name}' (expected one of {})", names.join(", ")))
+                })
+            };
+            return match text.strip_prefix("list:") {
+                Some(rest) => {
+                    let values: Result<Vec<f64>, UsageError> =
+                        rest.split(',').map(|s| index_of(s.trim())).collect();
+                    let values = values?;
+                    if values.is_empty() {
+                        return Err(bad("empty list".into()));
+                    }
+                    Ok(ParamSpec::List(values))
+                }
+                None => Ok(ParamSpec::Constant(index_of(text)?)),
+            };
+        }
+        let number = |s: &str, what: &str| -> Result<f64, UsageError> {
+            let v: f64 = s.trim().parse().map_err(|_| bad(format!("{what} '{s}' is not a number")))?;
+            if v.is_finite() {
+                Ok(v)
+            } else {
+                Err(bad(format!("{what} {s} is not finite")))
+            }
+        };
+        let count = |s: &str| -> Result<usize, UsageError> {
+            let n: i64 = s.trim().parse().map_err(|_| bad(format!("N '{s}' is not a whole number")))?;
+            if n < 1 {
+                return Err(bad(format!("N = {n} must be at least 1")));
+            }
+            usize::try_from(n).map_err(|_| bad(format!("N = {n} is too large")))
+        };
+        let spec = if let Some(rest) = text.strip_prefix("lin:") {
+            let parts: Vec<&str> = rest.split(':').collect();
+            if parts.len() != 3 {
+                return Err(bad("expected lin:A:B:N".into()));
+            }
+            ParamSpec::Linear { start: number(parts[0], "A")?, end: number(parts[1], "B")?, count: count(parts[2])? }
+        } else if let Some(rest) = text.strip_prefix("log:") {
+            let parts: Vec<&str> = rest.split(':').collect();
+            if parts.len() != 3 {
+                return Err(bad("expected log:A:B:N".into()));
+            }
+            let (start, end) = (number(parts[0], "A")?, number(parts[1], "B")?);
+            if start <= 0.0 || end <= 0.0 {
+                return Err(bad("log ranges need A > 0 and B > 0".into()));
+            }
+            ParamSpec::Log { start, end, count: count(parts[2])? }
+        } else if let Some(rest) = text.strip_prefix("list:") {
+            let values: Result<Vec<f64>, UsageError> = rest.split(',').map(|s| number(s, "value")).collect();
+            ParamSpec::List(values?)
+        } else if text.contains(':') {
+            return Err(bad("expected a number, lin:A:B:N, log:A:B:N or list:A,B,C".into()));
+        } else {
+            ParamSpec::Constant(number(text, "value")?)
+        };
+        if let InputKind::Number(domain) = input.kind {
+            for value in spec.extremes() {
+                if !domain.contains(value) {
+                    return Err(bad(format!("{value} is out of range: {} must be {}", input.name, domain.describe())));
+                }
+            }
+            if let ParamSpec::List(values) = &spec {
+                for &value in values {
+                    if !domain.contains(value) {
+                        return Err(bad(format!("{value} is out of range: {} must be {}", input.name, domain.describe())));
+                    }
+                }
+            }
+        }
+        Ok(spec)
+    }
+
+    /// Number of values in a factorial design.
+    pub fn count(&self) -> usize {
+        match self {
+            ParamSpec::Constant(_) => 1,
+            ParamSpec::Linear { count, .. } | ParamSpec::Log { count, .. } => *count,
+            ParamSpec::List(values) => values.len(),
+        }
+    }
+
+    /// Whether the spec names more than one value.
+    pub fn is_swept(&self) -> bool {
+        self.count() > 1
+    }
+
+    /// The `i`-th value, `i < count()`. Ends are exact: `lin:A:B:N` gives exactly `A` and `B`.
+    pub fn value(&self, i: usize) -> f64 {
+        match self {
+            ParamSpec::Constant(v) => *v,
+            ParamSpec::Linear { start, end, count } => interpolate(*start, *end, i, *count),
+            ParamSpec::Log { start, end, count } => {
+                if i + 1 == *count {
+                    *end
+                } else {
+                    interpolate(start.ln(), end.ln(), i, *count).exp()
+                }
+            }
+            ParamSpec::List(values) => values[i],
+        }
+    }
+
+    /// The interval a sampler draws from: `[min, max]` of the values the spec names.
+    pub fn range(&self) -> (f64, f64) {
+        let [a, b] = self.extremes();
+        (a.min(b), a.max(b))
+    }
+
+    /// The first and last value named (for lists, the smallest and largest).
+    fn extremes(&self) -> [f64; 2] {
+        match self {
+            ParamSpec::Constant(v) => [*v, *v],
+            ParamSpec::Linear { start, end, .. } | ParamSpec::Log { start, end, .. } => [*start, *end],
+            ParamSpec::List(values) => {
+                let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
+                let hi = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                [lo, hi]
+            }
+        }
+    }
+
+    /// The canonical text of the spec (shortest round-trip numbers; choices by name).
+    pub fn canonical(&self, input: &Input) -> String {
+        let num = crate::output::format_float;
+        let name = |v: f64| match input.kind {
+            InputKind::Choice(names) => names[v as usize].to_string(),
+            InputKind::Number(_) => num(v),
+        };
+        match self {
+            ParamSpec::Constant(v) => name(*v),
+            ParamSpec::Linear { start, end, count } => format!("lin:{}:{}:{count}", num(*start), num(*end)),
+            ParamSpec::Log { start, end, count } => format!("log:{}:{}:{count}", num(*start), num(*end)),
+            ParamSpec::List(values) => {
+                format!("list:{}", values.iter().map(|&v| name(v)).collect::<Vec<_>>().join(","))
+            }
+        }
+    }
+}
+
+/// `start + (end - start) i / (count - 1)`, exact at both ends.
+fn interpolate(start: f64, end: f64, i: usize, count: usize) -> f64 {
+    if count <= 1 || i == 0 {
+        return start;
+    }
+    if i + 1 == count {
+        return end;
+    }
+    let t = i as f64 / (count - 1) as f64;
+    start + (end - start) * t
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sweep::Domain;
+
+    const RATIO: Input = Input { name: "b_over_a", help: "", default: "0.6", kind: InputKind::Number(Domain::OPEN_UNIT) };
+    const CHOICE: Input = Input { name: "connection", help: "", default: "standard", kind: InputKind::Choice(&["standard", "star", "delta"]) };
+
+    #[test]
+    fn parses_every_form() {
+        assert_eq!(ParamSpec::parse(&RATIO, "0.6").unwrap(), ParamSpec::Constant(0.6));
+        let lin = ParamSpec::parse(&RATIO, "lin:0.1:0.9:5").unwrap();
+        assert_eq!((lin.count(), lin.value(0), lin.value(4)), (5, 0.1, 0.9));
+        assert!((lin.value(2) - 0.5).abs() < 1e-16);
+        let log = ParamSpec::parse(&RATIO, "log:0.01:0.1:3").unwrap();
+        assert!((log.value(1) - 0.1f64.sqrt() * 0.1f64.sqrt() * 0.316_227_766_016_837_94).abs() < 1e-12 || (log.value(1) - 0.031_622_776_601_683_79).abs() < 1e-15);
+        assert_eq!(log.value(2), 0.1);
+        assert_eq!(ParamSpec::parse(&RATIO, "list:0.2,0.4").unwrap(), ParamSpec::List(vec![0.2, 0.4]));
+        assert_eq!(ParamSpec::parse(&CHOICE, "list:star,delta").unwrap(), ParamSpec::List(vec![1.0, 2.0]));
+        assert_eq!(ParamSpec::parse(&CHOICE, "delta").unwrap().canonical(&CHOICE), "delta");
+    }
+
+    #[test]
+    fn rejects_bad_specs_naming_the_flag() {
+        for (text, needle) in [
+            ("1.5", "out of range: b_over_a must be in (0, 1)"),
+            ("lin:0:0.5:3", "0 is out of range"),
+            ("lin:0.1:0.5:0", "N = 0 must be at least 1"),
+            ("lin:0.1:0.5", "expected lin:A:B:N"),
+            ("log:-1:0.5:3", "A > 0"),
+            ("abc", "'abc' is not a number"),
+            ("range:1:2", "expected a number"),
+            ("list:0.1,x", "'x' is not a number"),
+        ] {
+            let err = ParamSpec::parse(&RATIO, text).expect_err(text).to_string();
+            assert!(err.starts_with("--b-over-a"), "{err}");
+            assert!(err.contains(needle), "{text}: {err}");
+        }
+        assert!(ParamSpec::parse(&CHOICE, "triangle").unwrap_err().to_string().contains("expected one of standard, star, delta"));
+    }
+}
