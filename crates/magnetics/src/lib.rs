@@ -16,6 +16,8 @@
 
 pub mod elliptic;
 pub mod error;
+pub mod tubular;
+pub mod winding;
 
 pub use error::GeometryError;
 

@@ -1,0 +1,342 @@
+//! The coil-by-coil dynamic model: every channel's circuit ODE
+//! `L di/dt + (R + R_ext) i = u(t)` under the sinusoidal stroke `x = x0 + A sin(w t)`, with the
+//! EMFs `e_k = -(d lambda_k / dx)(x) v` of the chosen flux profile (not assumed sinusoidal).
+//!
+//! # Integrator
+//! The ODE is linear in `i` with a known forcing, so each step is the exact exponential
+//! propagator with the forcing interpolated linearly over the step (first-order hold):
+//! `i_(n+1) = a i_n + (c1 u_(n+1) + c0 u_n) / R_t`, `a = exp(-h / tau_e)`,
+//! `c1 = 1 - (1 - a) tau_e / h`, `c0 = (1 - a) tau_e / h - a`. It is exact for piecewise-linear
+//! forcing, unconditionally stable, second order otherwise, and has no stiffness limit: `L = 0`
+//! gives the algebraic `i = u / R_t` and `tau_e` longer than a period is fine.
+//!
+//! # Settling
+//! The periodic steady state is found exactly rather than by waiting: one period from `i = 0`
+//! gives `i_N = b`, and since the map over a period is `i -> a^N i + b`, the periodic start is
+//! `b / (1 - a^N)`. The recorded cycles start there, so they are all the same up to rounding;
+//! [`DynamicOptions::cycles`] only sets how many are averaged.
+//!
+//! # Outputs
+//! Sampled on the `N` grid points of each cycle: peak force (largest `|F|`, refined by a parabola
+//! through its neighbours), `F_max / v_max`, the energy-equivalent damping
+//! `-mean(F v) / mean(v^2)` (= `E_cycle / (pi w A^2)`), the mean load power and the RMS of the
+//! instantaneous load power, the mean copper loss and the efficiency. Means use the rectangle
+//! rule, which for a periodic integrand equals the trapezoid rule.
+//!
+//! # Cost
+//! The channel constants are tabulated once per excitation over half a cycle (the stroke
+//! retraces its positions in the second half), then each pass is `N` channel updates: no
+//! allocation once the [`Workspace`] has grown.
+
+use super::linkage::MAX_COILS;
+use super::machine::{Channels, Connection, Machine, Performance, MAX_CHANNELS};
+use super::DamperError;
+
+/// Time-stepping options of the dynamic model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct DynamicOptions {
+    /// Time steps per cycle (a multiple of 4, at least 16).
+    pub steps_per_cycle: usize,
+    /// Settled cycles recorded and averaged (at least 1; all the same, see the module docs).
+    pub cycles: usize,
+}
+
+impl Default for DynamicOptions {
+    /// 1024 steps per cycle, 1 recorded cycle.
+    fn default() -> Self {
+        Self {
+            steps_per_cycle: 1024,
+            cycles: 1,
+        }
+    }
+}
+
+impl DynamicOptions {
+    fn validate(&self) -> Result<(), DamperError> {
+        if self.steps_per_cycle < 16 || self.steps_per_cycle % 4 != 0 {
+            return Err(DamperError::Count {
+                name: "steps per cycle (a multiple of 4)",
+                value: self.steps_per_cycle,
+                min: 16,
+                max: usize::MAX,
+            });
+        }
+        if self.cycles == 0 {
+            return Err(DamperError::Count {
+                name: "recorded cycles",
+                value: 0,
+                min: 1,
+                max: usize::MAX,
+            });
+        }
+        Ok(())
+    }
+}
+
+/// Reusable buffers for [`simulate`]; keep one per thread to avoid allocating per point.
+#[derive(Debug, Clone, Default)]
+pub struct Workspace {
+    table: Vec<f64>,
+    force: Vec<f64>,
+}
+
+/// FOH exponential step coefficients `(a, c1, c0)` for `z = h / tau_e` (`z = inf` for `L = 0`).
+#[inline]
+fn foh_coefficients(z: f64) -> (f64, f64, f64) {
+    if z.is_infinite() {
+        return (0.0, 1.0, 0.0);
+    }
+    let a = (-z).exp();
+    let one_minus_a = -(-z).exp_m1();
+    let beta = one_minus_a / z; // (1 - a) tau / h
+                                // 1 - beta = (z - (1 - a)) / z, by series where it cancels.
+    let c1 = if z < 1e-3 {
+        z * (0.5 - z * (1.0 / 6.0 - z / 24.0))
+    } else {
+        1.0 - beta
+    };
+    (a, c1, beta - a)
+}
+
+/// A prepared excitation: the channel-constant table for one stroke.
+struct Prepared<'a> {
+    machine: &'a Machine,
+    connection: Connection,
+    steps: usize,
+    channels: usize,
+    omega: f64,
+    amplitude: f64,
+}
+
+/// Simulate the machine under `connection` with load `r_ext` (ohm), frequency `frequency`
+/// (Hz) and amplitude `amplitude` (m). Returns the performance at `r_ext` and the peak ratio
+/// `F_max / v_max` with the loads shorted (`R_ext = 0`).
+pub fn simulate(
+    machine: &Machine,
+    connection: Connection,
+    r_ext: f64,
+    frequency: f64,
+    amplitude: f64,
+    options: &DynamicOptions,
+    workspace: &mut Workspace,
+) -> Result<(Performance, f64), DamperError> {
+    options.validate()?;
+    let prepared = prepare(
+        machine, connection, frequency, amplitude, options, workspace,
+    );
+    let loaded = run(&prepared, r_ext, options.cycles, workspace);
+    let shorted = if r_ext == 0.0 {
+        loaded
+    } else {
+        run(&prepared, 0.0, 1, workspace)
+    };
+    Ok((loaded, shorted.damping_peak))
+}
+
+fn prepare<'a>(
+    machine: &'a Machine,
+    connection: Connection,
+    frequency: f64,
+    amplitude: f64,
+    options: &DynamicOptions,
+    workspace: &mut Workspace,
+) -> Prepared<'a> {
+    let steps = options.steps_per_cycle;
+    let channels = machine.channels(connection, 0.0).count;
+    let half = steps / 2;
+    let quarter = steps / 4;
+    workspace.table.clear();
+    workspace.table.resize((half + 1) * channels, 0.0);
+    workspace.force.clear();
+    workspace.force.resize(steps, 0.0);
+    let mut grads = [0.0; MAX_COILS];
+    let mut k = [0.0; MAX_CHANNELS];
+    let dtheta = core::f64::consts::TAU / steps as f64;
+    for j in 0..=half {
+        let theta = (j as f64 - quarter as f64) * dtheta;
+        let x = machine.armature_offset + amplitude * theta.sin();
+        machine.layout.linkage_gradients(x, &mut grads);
+        machine.channel_constants(connection, &grads, &mut k);
+        workspace.table[j * channels..(j + 1) * channels].copy_from_slice(&k[..channels]);
+    }
+    Prepared {
+        machine,
+        connection,
+        steps,
+        channels,
+        omega: core::f64::consts::TAU * frequency,
+        amplitude,
+    }
+}
+
+/// Row of the half-cycle table holding step `n`'s position.
+#[inline]
+fn table_row(n: usize, steps: usize) -> usize {
+    let quarter = steps / 4;
+    if n <= quarter {
+        n + quarter
+    } else if n >= 3 * quarter {
+        n - 3 * quarter
+    } else {
+        3 * quarter - n
+    }
+}
+
+fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Performance {
+    let ch: Channels = p.machine.channels(p.connection, r_ext);
+    let m = p.channels;
+    let steps = p.steps;
+    let h = core::f64::consts::TAU / p.omega / steps as f64;
+    let mut a = [0.0; MAX_CHANNELS];
+    let mut c1 = [0.0; MAX_CHANNELS];
+    let mut c0 = [0.0; MAX_CHANNELS];
+    let mut decay = [0.0; MAX_CHANNELS];
+    for c in 0..m {
+        let rt = ch.winding_resistance[c] + ch.load_resistance[c];
+        let z = if ch.inductance[c] > 0.0 {
+            h * rt / ch.inductance[c]
+        } else {
+            f64::INFINITY
+        };
+        let (ac, c1c, c0c) = foh_coefficients(z);
+        a[c] = ac;
+        c1[c] = c1c / rt;
+        c0[c] = c0c / rt;
+        // 1 - a^N, accurately for a near 1.
+        decay[c] = if z.is_infinite() {
+            1.0
+        } else {
+            -(-(z * steps as f64)).exp_m1()
+        };
+    }
+    let dtheta = core::f64::consts::TAU / steps as f64;
+    let v_max = p.amplitude * p.omega;
+    let table = &ws.table;
+
+    // Pass 1: one period from rest gives b; the periodic start is b / (1 - a^N).
+    let mut current = [0.0; MAX_CHANNELS];
+    let mut u_prev = [0.0; MAX_CHANNELS];
+    let row0 = table_row(0, steps);
+    for c in 0..m {
+        u_prev[c] = -table[row0 * m + c] * v_max;
+    }
+    for n in 0..steps {
+        let row = table_row((n + 1) % steps, steps);
+        let vel = -v_max * (((n + 1) % steps) as f64 * dtheta).cos();
+        let k_row = &table[row * m..row * m + m];
+        for c in 0..m {
+            let u = k_row[c] * vel;
+            current[c] = a[c] * current[c] + c1[c] * u + c0[c] * u_prev[c];
+            u_prev[c] = u;
+        }
+    }
+    for c in 0..m {
+        current[c] /= decay[c];
+    }
+
+    // Pass 2: record.
+    let (mut sum_fv, mut sum_load, mut sum_load2, mut sum_cu) = (0.0, 0.0, 0.0, 0.0);
+    let mut f_max = 0.0f64;
+    let total_steps = steps * cycles;
+    for n in 0..total_steps {
+        let idx = n % steps;
+        let row = table_row(idx, steps);
+        let cos = (idx as f64 * dtheta).cos();
+        let vel = v_max * cos;
+        let k_row = &table[row * m..row * m + m];
+        let (mut force, mut p_load, mut p_cu) = (0.0, 0.0, 0.0);
+        for c in 0..m {
+            let i = current[c];
+            force += i * k_row[c];
+            p_load += ch.load_resistance[c] * i * i;
+            p_cu += ch.winding_resistance[c] * i * i;
+        }
+        sum_fv += force * vel;
+        sum_load += p_load;
+        sum_load2 += p_load * p_load;
+        sum_cu += p_cu;
+        if n < steps {
+            ws.force[idx] = force;
+        }
+        f_max = f_max.max(force.abs());
+        // Step to n + 1.
+        let next = (idx + 1) % steps;
+        let row1 = table_row(next, steps);
+        let vel1 = -v_max * (next as f64 * dtheta).cos();
+        let k1 = &table[row1 * m..row1 * m + m];
+        for c in 0..m {
+            let u0 = -k_row[c] * vel;
+            let u1 = k1[c] * vel1;
+            current[c] = a[c] * current[c] + c1[c] * u1 + c0[c] * u0;
+        }
+    }
+    let count = total_steps as f64;
+    let force_max = refine_peak(&ws.force[..steps]).max(f_max);
+    let mean_v2 = 0.5 * v_max * v_max;
+    let p_load = sum_load / count;
+    let p_cu = sum_cu / count;
+    let total = p_load + p_cu;
+    Performance {
+        force_max,
+        damping_peak: force_max / v_max,
+        damping_energy: -(sum_fv / count) / mean_v2,
+        power_load_mean: p_load,
+        power_load_rms: (sum_load2 / count).sqrt(),
+        power_copper_mean: p_cu,
+        efficiency: if total > 0.0 { p_load / total } else { 0.0 },
+    }
+}
+
+/// Largest `|f|` of periodic samples, refined by the parabola through the largest sample and
+/// its two neighbours (never below the largest sample).
+fn refine_peak(f: &[f64]) -> f64 {
+    let n = f.len();
+    let (mut best, mut at) = (0.0f64, 0usize);
+    for (k, v) in f.iter().enumerate() {
+        if v.abs() > best {
+            best = v.abs();
+            at = k;
+        }
+    }
+    let y0 = f[(at + n - 1) % n].abs();
+    let y1 = best;
+    let y2 = f[(at + 1) % n].abs();
+    let curvature = y0 - 2.0 * y1 + y2;
+    if curvature < 0.0 {
+        let offset = 0.5 * (y0 - y2) / curvature;
+        if offset.abs() <= 1.0 {
+            return (y1 - 0.25 * (y0 - y2) * offset).max(best);
+        }
+    }
+    best
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn foh_limits() {
+        // Small z: coefficients of the trapezoidal rule, c1 = c0 = z / 2.
+        let (a, c1, c0) = foh_coefficients(1e-6);
+        assert!((a - (1.0 - 1e-6)).abs() < 1e-15);
+        assert!((c1 - 0.5e-6).abs() < 1e-15 && (c0 - 0.5e-6).abs() < 1e-15);
+        // Constant forcing: i -> a i + (1 - a) u / R exactly.
+        for &z in &[1e-4, 1e-3, 0.5, 3.0, 40.0] {
+            let (a, c1, c0) = foh_coefficients(z);
+            assert!((c1 + c0 - (1.0 - a)).abs() < 1e-15, "z = {z}");
+        }
+        assert_eq!(foh_coefficients(f64::INFINITY), (0.0, 1.0, 0.0));
+    }
+
+    #[test]
+    fn table_rows_mirror_the_stroke() {
+        let steps = 64;
+        for n in 0..steps {
+            let row = table_row(n, steps);
+            let theta = core::f64::consts::TAU * n as f64 / steps as f64;
+            let theta_row = core::f64::consts::TAU * (row as f64 - 16.0) / steps as f64;
+            assert!((theta.sin() - theta_row.sin()).abs() < 1e-14, "n = {n}");
+        }
+    }
+}

@@ -1,0 +1,235 @@
+//! A built machine (circuit solved, coil wound, layout placed) and its circuit connections,
+//! with the small-stroke ("lumped") performance in closed form.
+//!
+//! # Connections (thesis section 3.3.2, figure 3.7)
+//! Every connection reduces to independent first-order channels
+//! `L_c di_c/dt + (R_wind,c + R_load,c) i_c = u_c`, `u_c = sum_k W_ck e_k`, with the force on the
+//! armature `F = sum_c i_c K_c`, `K_c = sum_k W_ck d lambda_k / dx`:
+//! - **standard**: each coil on its own `R_ext`: one channel per coil, `W = I`;
+//! - **star** (three-wire, star load of branch `R_ext`): phase `p` is its five coils in series
+//!   (signs `s_k`, see [`super::linkage`]); with no neutral the phase currents sum to zero, so the
+//!   neutral-point voltage is the mean phase EMF and phase `p` is driven by `e_p - mean(e)`:
+//!   `W_pk = s_k ([k in p] - 1/3)`, `R_wind = 5 R`, `L = 5 L_coil`, `R_load = R_ext`;
+//! - **delta** (delta load of branch `R_ext` across each phase winding): the same three
+//!   differential channels, plus the current circulating round the winding loop, driven by the
+//!   sum of the phase EMFs through the windings alone (`W_k = s_k`, `R_wind = 15 R`,
+//!   `L = 15 L_coil`, no load). The load power is the star's; the circulating current adds force
+//!   and copper loss (which is why delta damps more than star and depends less on the load).
+//!
+//! Mutual inductance between coils is neglected (each phase's inductance is the sum of its coils').
+//!
+//! # Small-stroke closed form
+//! For a stroke small against the coil and pole lengths, `d lambda_k / dx` is constant at the mean
+//! position, every EMF is `-K v` and sinusoidal, and each channel obeys eqs 2.19-2.21 with its own
+//! constant: the force phasor is `-V sum_c K_c^2 / (R_c + j w L_c)`. This is the exact limit of
+//! the dynamic model as the amplitude goes to zero, and costs no time stepping.
+
+use crate::winding::Winding;
+
+use super::circuit::{CircuitGeometry, CircuitSolution};
+use super::linkage::{CoilLayout, MAX_COILS};
+
+/// How the coils are connected to the load (thesis figure 3.7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Connection {
+    /// Each coil on its own load `R_ext` (the thesis's "standard configuration").
+    #[default]
+    Standard,
+    /// Phases of series coils in star, to a star load of branch `R_ext`, no neutral wire.
+    Star,
+    /// Phases of series coils in delta, to a delta load of branch `R_ext`.
+    Delta,
+}
+
+/// Largest number of channels (the standard connection has one per coil).
+pub const MAX_CHANNELS: usize = MAX_COILS;
+
+/// The scalar circuits a connection decomposes into (see the module documentation).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Channels {
+    /// Number of channels.
+    pub count: usize,
+    /// Winding resistance of each channel (ohm).
+    pub winding_resistance: [f64; MAX_CHANNELS],
+    /// Load resistance of each channel (ohm).
+    pub load_resistance: [f64; MAX_CHANNELS],
+    /// Inductance of each channel (H).
+    pub inductance: [f64; MAX_CHANNELS],
+    connection: Connection,
+}
+
+/// A damper with its circuit solved and its coils wound: everything that does not depend on
+/// the excitation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Machine {
+    /// Scaled geometry (m).
+    pub geometry: CircuitGeometry,
+    /// Magnetic operating point.
+    pub circuit: CircuitSolution,
+    /// One coil's winding.
+    pub winding: Winding,
+    /// One coil's resistance (ohm).
+    pub coil_resistance: f64,
+    /// One coil's inductance (H).
+    pub coil_inductance: f64,
+    /// Flux profile and coil edges.
+    pub layout: CoilLayout,
+    /// Mean armature position relative to the stator centre (m, scaled).
+    pub armature_offset: f64,
+    /// Coils per phase.
+    pub coils_per_phase: usize,
+}
+
+/// Performance at one excitation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Performance {
+    /// Peak force on the armature over a cycle (N).
+    pub force_max: f64,
+    /// `F_max / v_max` (N s/m), the thesis's "damping coefficient".
+    pub damping_peak: f64,
+    /// Energy-equivalent damping `E_cycle / (pi w A^2)` (N s/m).
+    pub damping_energy: f64,
+    /// Mean power in the load resistors (W).
+    pub power_load_mean: f64,
+    /// RMS of the instantaneous load power (W).
+    pub power_load_rms: f64,
+    /// Mean copper loss in the windings (W).
+    pub power_copper_mean: f64,
+    /// `P_load / (P_load + P_copper)`; 0 when no power flows.
+    pub efficiency: f64,
+}
+
+impl Machine {
+    /// Eq 2.14's voltage (= force) constant of one coil with all its turns "excited":
+    /// `N 2 pi (r_w^2 - r_s^2) B_m / tau_i` (V s/m). The thesis's figure of merit; the machine's
+    /// real constants are the coil gradients of [`CoilLayout::linkage_gradients`].
+    pub fn thesis_voltage_constant(&self) -> f64 {
+        self.winding.turns * 2.0 * self.circuit.flux / self.geometry.pole_length
+    }
+
+    /// The thesis's machine damping (text after eq 2.21): one coil's eq 2.41 times the number
+    /// of magnet-pole pairs (= magnets). ERRATA.md: overstates the force about threefold.
+    pub fn thesis_damping_short(&self, omega: f64) -> f64 {
+        let kv = self.thesis_voltage_constant();
+        let z = self.coil_resistance.hypot(omega * self.coil_inductance);
+        (self.layout.poles() - 1) as f64 * kv * kv / z
+    }
+
+    /// The channels of `connection` with load `r_ext` (ohm).
+    pub fn channels(&self, connection: Connection, r_ext: f64) -> Channels {
+        let mut ch = Channels {
+            count: 0,
+            winding_resistance: [0.0; MAX_CHANNELS],
+            load_resistance: [0.0; MAX_CHANNELS],
+            inductance: [0.0; MAX_CHANNELS],
+            connection,
+        };
+        let (r, l) = (self.coil_resistance, self.coil_inductance);
+        let n = self.coils_per_phase as f64;
+        let mut push = |rw: f64, rl: f64, ll: f64| {
+            ch.winding_resistance[ch.count] = rw;
+            ch.load_resistance[ch.count] = rl;
+            ch.inductance[ch.count] = ll;
+            ch.count += 1;
+        };
+        match connection {
+            Connection::Standard => {
+                for _ in 0..self.layout.coils() {
+                    push(r, r_ext, l);
+                }
+            }
+            Connection::Star => {
+                for _ in 0..3 {
+                    push(n * r, r_ext, n * l);
+                }
+            }
+            Connection::Delta => {
+                for _ in 0..3 {
+                    push(n * r, r_ext, n * l);
+                }
+                push(3.0 * n * r, 0.0, 3.0 * n * l);
+            }
+        }
+        ch
+    }
+
+    /// Channel constants `K_c` from the coil gradients `grads` (V s/m).
+    #[inline]
+    pub fn channel_constants(&self, connection: Connection, grads: &[f64], out: &mut [f64]) {
+        let coils = self.layout.coils();
+        match connection {
+            Connection::Standard => out[..coils].copy_from_slice(&grads[..coils]),
+            Connection::Star | Connection::Delta => {
+                let signs = self.layout.signs();
+                let mut phase = [0.0; 3];
+                for k in 0..coils {
+                    phase[k % 3] += signs[k] * grads[k];
+                }
+                let mean = (phase[0] + phase[1] + phase[2]) / 3.0;
+                for p in 0..3 {
+                    out[p] = phase[p] - mean;
+                }
+                if connection == Connection::Delta {
+                    out[3] = 3.0 * mean;
+                }
+            }
+        }
+    }
+
+    /// Small-stroke performance (closed form, see the module documentation) at angular
+    /// frequency `omega` (rad/s), amplitude `amplitude` (m).
+    pub fn small_stroke(
+        &self,
+        connection: Connection,
+        r_ext: f64,
+        omega: f64,
+        amplitude: f64,
+    ) -> Performance {
+        let mut grads = [0.0; MAX_COILS];
+        self.layout
+            .linkage_gradients(self.armature_offset, &mut grads);
+        let mut k = [0.0; MAX_CHANNELS];
+        self.channel_constants(connection, &grads, &mut k);
+        let ch = self.channels(connection, r_ext);
+        let v = amplitude * omega;
+        // Force phasor per unit velocity: -sum K^2 / Z; current phasor I_c = -K_c V / Z_c.
+        let (mut f_re, mut f_im) = (0.0, 0.0);
+        let (mut p_load, mut p_cu) = (0.0, 0.0);
+        let (mut q_re, mut q_im) = (0.0, 0.0);
+        for c in 0..ch.count {
+            let rt = ch.winding_resistance[c] + ch.load_resistance[c];
+            let x = omega * ch.inductance[c];
+            let z2 = rt * rt + x * x;
+            let kk = k[c] * k[c];
+            // K^2 / Z = K^2 (R - jX) / |Z|^2.
+            f_re += kk * rt / z2;
+            f_im -= kk * x / z2;
+            let i2 = kk * v * v / z2; // |I_c|^2
+            p_load += 0.5 * ch.load_resistance[c] * i2;
+            p_cu += 0.5 * ch.winding_resistance[c] * i2;
+            // I_c^2 = K^2 V^2 / Z^2, Z^2 = (R^2 - X^2) + j 2 R X, 1/Z^2 = conj(Z^2) / |Z|^4.
+            let w = 0.5 * ch.load_resistance[c] * kk * v * v / (z2 * z2);
+            q_re += w * (rt * rt - x * x);
+            q_im -= w * 2.0 * rt * x;
+        }
+        let damping_peak = f_re.hypot(f_im);
+        let power_rms = (p_load * p_load + 0.5 * (q_re * q_re + q_im * q_im)).sqrt();
+        let total = p_load + p_cu;
+        Performance {
+            force_max: damping_peak * v,
+            damping_peak,
+            damping_energy: f_re,
+            power_load_mean: p_load,
+            power_load_rms: power_rms,
+            power_copper_mean: p_cu,
+            efficiency: if total > 0.0 { p_load / total } else { 0.0 },
+        }
+    }
+}
+
+impl Channels {
+    /// The connection these channels implement.
+    pub fn connection(&self) -> Connection {
+        self.connection
+    }
+}
