@@ -191,13 +191,14 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
     let mut c1 = [0.0; MAX_CHANNELS];
     let mut c0 = [0.0; MAX_CHANNELS];
     let mut decay = [0.0; MAX_CHANNELS];
+    let mut r_load = [0.0; MAX_CHANNELS];
+    let mut r_wind = [0.0; MAX_CHANNELS];
     for c in 0..m {
-        let rt = ch.winding_resistance[c] + ch.load_resistance[c];
-        let z = if ch.inductance[c] > 0.0 {
-            h * rt / ch.inductance[c]
-        } else {
-            f64::INFINITY
-        };
+        let (rw, rl, l) = ch.parameters(c);
+        r_wind[c] = rw;
+        r_load[c] = rl;
+        let rt = rw + rl;
+        let z = if l > 0.0 { h * rt / l } else { f64::INFINITY };
         let (ac, c1c, c0c) = foh_coefficients(z);
         a[c] = ac;
         c1[c] = c1c / rt;
@@ -248,8 +249,8 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
         for c in 0..m {
             let i = current[c];
             force += i * k_row[c];
-            p_load += ch.load_resistance[c] * i * i;
-            p_cu += ch.winding_resistance[c] * i * i;
+            p_load += r_load[c] * i * i;
+            p_cu += r_wind[c] * i * i;
         }
         sum_fv += force * vel;
         sum_load += p_load;

@@ -68,12 +68,12 @@ pub struct CoilLayout {
     pole_length: f64,
     /// Kernel half-width (0 = square profile).
     smoothing: f64,
-    /// Coil edges along z (m), `coils + 1` of them.
-    edges: [f64; MAX_COILS + 1],
+    /// Lower edge of the first coil (m).
+    first_edge: f64,
+    /// Coil length `tau / 3` (m).
+    coil_length: f64,
     /// Turns per metre of coil length.
     turn_density: f64,
-    /// Series sign of coil `k` in its phase.
-    sign: [f64; MAX_COILS],
 }
 
 impl CoilLayout {
@@ -138,16 +138,6 @@ impl CoilLayout {
         }
         let coils = 3 * coils_per_phase;
         let coil_length = pitch / 3.0;
-        let mut edges = [0.0; MAX_COILS + 1];
-        for (k, e) in edges.iter_mut().enumerate().take(coils + 1) {
-            *e = (k as f64 - 0.5 * coils as f64) * coil_length;
-        }
-        let mut sign = [0.0; MAX_COILS];
-        for (k, s) in sign.iter_mut().enumerate().take(coils) {
-            let alternate = if (k / 3) % 2 == 0 { 1.0 } else { -1.0 };
-            let phase_g = if k % 3 == 1 { -1.0 } else { 1.0 };
-            *s = alternate * phase_g;
-        }
         Ok(Self {
             poles,
             coils,
@@ -155,9 +145,9 @@ impl CoilLayout {
             pole_slope,
             pole_length,
             smoothing,
-            edges,
+            first_edge: -0.5 * coils as f64 * coil_length,
+            coil_length,
             turn_density: turns / coil_length,
-            sign,
         })
     }
 
@@ -173,16 +163,24 @@ impl CoilLayout {
         self.poles
     }
 
-    /// Coil edges along z (m), `coils() + 1` of them.
+    /// Edge `k` of the coils along z (m), `k = 0..=coils()`: coil `k` spans edges `k..k+1`.
     #[inline]
-    pub fn edges(&self) -> &[f64] {
-        &self.edges[..=self.coils]
+    pub fn edge(&self, k: usize) -> f64 {
+        self.first_edge + k as f64 * self.coil_length
     }
 
-    /// Series sign of each coil in its phase (see the module documentation).
+    /// Series sign of coil `k` in its phase (see the module documentation).
     #[inline]
-    pub fn signs(&self) -> &[f64] {
-        &self.sign[..self.coils]
+    pub fn sign(k: usize) -> f64 {
+        let alternate = if (k / 3) % 2 == 0 { 1.0 } else { -1.0 };
+        let phase_g = if k % 3 == 1 { -1.0 } else { 1.0 };
+        alternate * phase_g
+    }
+
+    /// Turns per metre of coil length.
+    #[inline]
+    pub fn turn_density(&self) -> f64 {
+        self.turn_density
     }
 
     /// Turn flux `Phi(u)` (Wb) at `u` relative to the armature centre.
@@ -221,17 +219,17 @@ impl CoilLayout {
     /// Flux linkage of coil `k` (Wb-turns) at armature position `x` (m).
     pub fn linkage(&self, k: usize, x: f64) -> f64 {
         self.turn_density
-            * (self.turn_flux_integral(self.edges[k + 1] - x)
-                - self.turn_flux_integral(self.edges[k] - x))
+            * (self.turn_flux_integral(self.edge(k + 1) - x)
+                - self.turn_flux_integral(self.edge(k) - x))
     }
 
     /// `d lambda_k / dx` (Wb-turns/m = V s/m) of every coil at armature position `x`, written
     /// to `out[..coils()]`.
     #[inline]
     pub fn linkage_gradients(&self, x: f64, out: &mut [f64]) {
-        let mut below = self.turn_flux(self.edges[0] - x);
+        let mut below = self.turn_flux(self.first_edge - x);
         for k in 0..self.coils {
-            let above = self.turn_flux(self.edges[k + 1] - x);
+            let above = self.turn_flux(self.edge(k + 1) - x);
             out[k] = -self.turn_density * (above - below);
             below = above;
         }

@@ -44,18 +44,41 @@ pub enum Connection {
 /// Largest number of channels (the standard connection has one per coil).
 pub const MAX_CHANNELS: usize = MAX_COILS;
 
-/// The scalar circuits a connection decomposes into (see the module documentation).
+/// The scalar circuits a connection decomposes into (see the module documentation): channels
+/// `0..differential` share one set of parameters; the delta's circulating channel, if any, is
+/// the last.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Channels {
     /// Number of channels.
     pub count: usize,
-    /// Winding resistance of each channel (ohm).
-    pub winding_resistance: [f64; MAX_CHANNELS],
-    /// Load resistance of each channel (ohm).
-    pub load_resistance: [f64; MAX_CHANNELS],
-    /// Inductance of each channel (H).
-    pub inductance: [f64; MAX_CHANNELS],
-    connection: Connection,
+    /// Number of channels that carry a load (all but the delta's circulating one).
+    pub differential: usize,
+    /// Winding resistance of a loaded channel (ohm).
+    pub winding_resistance: f64,
+    /// Load resistance of a loaded channel (ohm).
+    pub load_resistance: f64,
+    /// Inductance of a loaded channel (H).
+    pub inductance: f64,
+    /// Winding resistance of the circulating channel (ohm).
+    pub loop_resistance: f64,
+    /// Inductance of the circulating channel (H).
+    pub loop_inductance: f64,
+}
+
+impl Channels {
+    /// `(winding resistance, load resistance, inductance)` of channel `c`.
+    #[inline]
+    pub fn parameters(&self, c: usize) -> (f64, f64, f64) {
+        if c < self.differential {
+            (
+                self.winding_resistance,
+                self.load_resistance,
+                self.inductance,
+            )
+        } else {
+            (self.loop_resistance, 0.0, self.loop_inductance)
+        }
+    }
 }
 
 /// A damper with its circuit solved and its coils wound: everything that does not depend on
@@ -117,40 +140,22 @@ impl Machine {
 
     /// The channels of `connection` with load `r_ext` (ohm).
     pub fn channels(&self, connection: Connection, r_ext: f64) -> Channels {
-        let mut ch = Channels {
-            count: 0,
-            winding_resistance: [0.0; MAX_CHANNELS],
-            load_resistance: [0.0; MAX_CHANNELS],
-            inductance: [0.0; MAX_CHANNELS],
-            connection,
-        };
         let (r, l) = (self.coil_resistance, self.coil_inductance);
         let n = self.coils_per_phase as f64;
-        let mut push = |rw: f64, rl: f64, ll: f64| {
-            ch.winding_resistance[ch.count] = rw;
-            ch.load_resistance[ch.count] = rl;
-            ch.inductance[ch.count] = ll;
-            ch.count += 1;
+        let (count, differential, rw, ll) = match connection {
+            Connection::Standard => (self.layout.coils(), self.layout.coils(), r, l),
+            Connection::Star => (3, 3, n * r, n * l),
+            Connection::Delta => (4, 3, n * r, n * l),
         };
-        match connection {
-            Connection::Standard => {
-                for _ in 0..self.layout.coils() {
-                    push(r, r_ext, l);
-                }
-            }
-            Connection::Star => {
-                for _ in 0..3 {
-                    push(n * r, r_ext, n * l);
-                }
-            }
-            Connection::Delta => {
-                for _ in 0..3 {
-                    push(n * r, r_ext, n * l);
-                }
-                push(3.0 * n * r, 0.0, 3.0 * n * l);
-            }
+        Channels {
+            count,
+            differential,
+            winding_resistance: rw,
+            load_resistance: r_ext,
+            inductance: ll,
+            loop_resistance: 3.0 * n * r,
+            loop_inductance: 3.0 * n * l,
         }
-        ch
     }
 
     /// Channel constants `K_c` from the coil gradients `grads` (V s/m).
@@ -160,10 +165,9 @@ impl Machine {
         match connection {
             Connection::Standard => out[..coils].copy_from_slice(&grads[..coils]),
             Connection::Star | Connection::Delta => {
-                let signs = self.layout.signs();
                 let mut phase = [0.0; 3];
                 for k in 0..coils {
-                    phase[k % 3] += signs[k] * grads[k];
+                    phase[k % 3] += CoilLayout::sign(k) * grads[k];
                 }
                 let mean = (phase[0] + phase[1] + phase[2]) / 3.0;
                 for p in 0..3 {
@@ -177,59 +181,60 @@ impl Machine {
     }
 
     /// Small-stroke performance (closed form, see the module documentation) at angular
-    /// frequency `omega` (rad/s), amplitude `amplitude` (m).
+    /// frequency `omega` (rad/s), amplitude `amplitude` (m), with load `r_ext`; also returns the
+    /// peak ratio `F_max / v_max` with the loads shorted.
     pub fn small_stroke(
         &self,
         connection: Connection,
         r_ext: f64,
         omega: f64,
         amplitude: f64,
-    ) -> Performance {
+    ) -> (Performance, f64) {
         let mut grads = [0.0; MAX_COILS];
         self.layout
             .linkage_gradients(self.armature_offset, &mut grads);
         let mut k = [0.0; MAX_CHANNELS];
         self.channel_constants(connection, &grads, &mut k);
         let ch = self.channels(connection, r_ext);
+        // Loaded channels share one impedance, so only the sums of K^2 matter.
+        let loaded_k2: f64 = k[..ch.differential].iter().map(|x| x * x).sum();
+        let loop_k2: f64 = k[ch.differential..ch.count].iter().map(|x| x * x).sum();
         let v = amplitude * omega;
-        // Force phasor per unit velocity: -sum K^2 / Z; current phasor I_c = -K_c V / Z_c.
-        let (mut f_re, mut f_im) = (0.0, 0.0);
-        let (mut p_load, mut p_cu) = (0.0, 0.0);
-        let (mut q_re, mut q_im) = (0.0, 0.0);
-        for c in 0..ch.count {
-            let rt = ch.winding_resistance[c] + ch.load_resistance[c];
-            let x = omega * ch.inductance[c];
-            let z2 = rt * rt + x * x;
-            let kk = k[c] * k[c];
-            // K^2 / Z = K^2 (R - jX) / |Z|^2.
-            f_re += kk * rt / z2;
-            f_im -= kk * x / z2;
-            let i2 = kk * v * v / z2; // |I_c|^2
-            p_load += 0.5 * ch.load_resistance[c] * i2;
-            p_cu += 0.5 * ch.winding_resistance[c] * i2;
-            // I_c^2 = K^2 V^2 / Z^2, Z^2 = (R^2 - X^2) + j 2 R X, 1/Z^2 = conj(Z^2) / |Z|^4.
-            let w = 0.5 * ch.load_resistance[c] * kk * v * v / (z2 * z2);
-            q_re += w * (rt * rt - x * x);
-            q_im -= w * 2.0 * rt * x;
-        }
-        let damping_peak = f_re.hypot(f_im);
-        let power_rms = (p_load * p_load + 0.5 * (q_re * q_re + q_im * q_im)).sqrt();
+        let x_d = omega * ch.inductance;
+        let x_0 = omega * ch.loop_inductance;
+        let z2_0 = ch.loop_resistance * ch.loop_resistance + x_0 * x_0;
+        // K^2 / Z = K^2 (R - jX) / |Z|^2, summed: force per unit velocity (a phasor).
+        let admittance = |r_total: f64| {
+            let z2 = r_total * r_total + x_d * x_d;
+            let re = loaded_k2 * r_total / z2 + loop_k2 * ch.loop_resistance / z2_0;
+            let im = -loaded_k2 * x_d / z2 - loop_k2 * x_0 / z2_0;
+            (re, im, z2)
+        };
+        let (s_re, s_im, _) = admittance(ch.winding_resistance);
+        let damping_short = (s_re * s_re + s_im * s_im).sqrt();
+        let r_total = ch.winding_resistance + r_ext;
+        let (f_re, f_im, z2) = admittance(r_total);
+        // Sum over loaded channels of |I_c|^2 = K_c^2 V^2 / |Z|^2; the loop carries K_0^2 V^2 / |Z_0|^2.
+        let i2_loaded = loaded_k2 * v * v / z2;
+        let i2_loop = loop_k2 * v * v / z2_0;
+        let p_load = 0.5 * r_ext * i2_loaded;
+        let p_cu = 0.5 * ch.winding_resistance * i2_loaded + 0.5 * ch.loop_resistance * i2_loop;
+        // All loaded currents share one phase, so p(t) = P (1 + cos(2 w t + 2 arg I)):
+        // RMS = P sqrt(3/2).
+        let power_rms = p_load * 1.5f64.sqrt();
+        let damping_peak = (f_re * f_re + f_im * f_im).sqrt();
         let total = p_load + p_cu;
-        Performance {
-            force_max: damping_peak * v,
-            damping_peak,
-            damping_energy: f_re,
-            power_load_mean: p_load,
-            power_load_rms: power_rms,
-            power_copper_mean: p_cu,
-            efficiency: if total > 0.0 { p_load / total } else { 0.0 },
-        }
-    }
-}
-
-impl Channels {
-    /// The connection these channels implement.
-    pub fn connection(&self) -> Connection {
-        self.connection
+        (
+            Performance {
+                force_max: damping_peak * v,
+                damping_peak,
+                damping_energy: f_re,
+                power_load_mean: p_load,
+                power_load_rms: power_rms,
+                power_copper_mean: p_cu,
+                efficiency: if total > 0.0 { p_load / total } else { 0.0 },
+            },
+            damping_short,
+        )
     }
 }

@@ -500,16 +500,12 @@ pub fn evaluate_with(
     let machine = design.build()?;
     let omega = excitation.omega();
     let (performance, damping_short) = match model {
-        Model::Lumped => {
-            let loaded = machine.small_stroke(
-                excitation.connection,
-                excitation.load_resistance,
-                omega,
-                excitation.amplitude,
-            );
-            let shorted = machine.small_stroke(excitation.connection, 0.0, omega, 1.0);
-            (loaded, shorted.damping_peak)
-        }
+        Model::Lumped => machine.small_stroke(
+            excitation.connection,
+            excitation.load_resistance,
+            omega,
+            excitation.amplitude,
+        ),
         Model::Dynamic(options) => dynamic::simulate(
             &machine,
             excitation.connection,
