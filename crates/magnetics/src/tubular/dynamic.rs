@@ -17,8 +17,10 @@
 //! [`DynamicOptions::cycles`] only sets how many are averaged.
 //!
 //! # Outputs
-//! Sampled on the `N` grid points of each cycle: peak force (largest `|F|`, refined by a parabola
-//! through its neighbours), `F_max / v_max`, the energy-equivalent damping
+//! Sampled on the `N` grid points of each cycle: peak force (the largest `|F|`: every local
+//! maximum of the samples within 2 % of the largest is refined by re-running the two steps around
+//! it with 32 exact sub-steps each, because the square profile's force has corners and
+//! near-equal peaks), `F_max / v_max`, the energy-equivalent damping
 //! `-mean(F v) / mean(v^2)` (= `E_cycle / (pi w A^2)`), the mean load power and the RMS of the
 //! instantaneous load power, the mean copper loss and the efficiency. Means use the rectangle
 //! rule, which for a periodic integrand equals the trapezoid rule.
@@ -78,6 +80,7 @@ impl DynamicOptions {
 pub struct Workspace {
     table: Vec<f64>,
     force: Vec<f64>,
+    states: Vec<f64>,
 }
 
 /// FOH exponential step coefficients `(a, c1, c0)` for `z = h / tau_e` (`z = inf` for `L = 0`).
@@ -87,15 +90,14 @@ fn foh_coefficients(z: f64) -> (f64, f64, f64) {
         return (0.0, 1.0, 0.0);
     }
     let a = (-z).exp();
-    let one_minus_a = -(-z).exp_m1();
-    let beta = one_minus_a / z; // (1 - a) tau / h
-                                // 1 - beta = (z - (1 - a)) / z, by series where it cancels.
-    let c1 = if z < 1e-3 {
-        z * (0.5 - z * (1.0 / 6.0 - z / 24.0))
-    } else {
-        1.0 - beta
-    };
-    (a, c1, beta - a)
+    if z < 1e-3 {
+        // 1 - beta and beta - a cancel: their series to z^4 (relative error below 1e-13).
+        let c1 = z * (0.5 - z * (1.0 / 6.0 - z * (1.0 / 24.0 - z / 120.0)));
+        let c0 = z * (0.5 - z * (1.0 / 3.0 - z * (1.0 / 8.0 - z / 30.0)));
+        return (a, c1, c0);
+    }
+    let beta = -(-z).exp_m1() / z; // (1 - a) tau / h
+    (a, 1.0 - beta, beta - a)
 }
 
 /// A prepared excitation: the channel-constant table for one stroke.
@@ -147,8 +149,6 @@ fn prepare<'a>(
     let quarter = steps / 4;
     workspace.table.clear();
     workspace.table.resize((half + 1) * channels, 0.0);
-    workspace.force.clear();
-    workspace.force.resize(steps, 0.0);
     let mut grads = [0.0; MAX_COILS];
     let mut k = [0.0; MAX_CHANNELS];
     let dtheta = core::f64::consts::TAU / steps as f64;
@@ -238,6 +238,10 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
     // Pass 2: record.
     let (mut sum_fv, mut sum_load, mut sum_load2, mut sum_cu) = (0.0, 0.0, 0.0, 0.0);
     let mut f_max = 0.0f64;
+    ws.force.clear();
+    ws.force.resize(steps, 0.0);
+    ws.states.clear();
+    ws.states.resize(steps * m, 0.0);
     let total_steps = steps * cycles;
     for n in 0..total_steps {
         let idx = n % steps;
@@ -257,7 +261,8 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
         sum_load2 += p_load * p_load;
         sum_cu += p_cu;
         if n < steps {
-            ws.force[idx] = force;
+            ws.force[n] = force;
+            ws.states[n * m..(n + 1) * m].copy_from_slice(&current[..m]);
         }
         f_max = f_max.max(force.abs());
         // Step to n + 1.
@@ -272,7 +277,20 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
         }
     }
     let count = total_steps as f64;
-    let force_max = refine_peak(&ws.force[..steps]).max(f_max);
+    // Refine every local maximum of |F| within PEAK_CANDIDATE_BAND of the largest sample: the
+    // force can have near-equal peaks, and the true largest may fall between samples.
+    let mut force_max = f_max;
+    for n in 0..steps {
+        let here = ws.force[n].abs();
+        let before = ws.force[(n + steps - 1) % steps].abs();
+        let after = ws.force[(n + 1) % steps].abs();
+        if here >= before && here >= after && here >= (1.0 - PEAK_CANDIDATE_BAND) * f_max {
+            let start = (n + steps - 1) % steps;
+            let mut state = [0.0; MAX_CHANNELS];
+            state[..m].copy_from_slice(&ws.states[start * m..(start + 1) * m]);
+            force_max = force_max.max(refine_peak(p, &ch, &state, n, h));
+        }
+    }
     let mean_v2 = 0.5 * v_max * v_max;
     let p_load = sum_load / count;
     let p_cu = sum_cu / count;
@@ -288,26 +306,63 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
     }
 }
 
-/// Largest `|f|` of periodic samples, refined by the parabola through the largest sample and
-/// its two neighbours (never below the largest sample).
-fn refine_peak(f: &[f64]) -> f64 {
-    let n = f.len();
-    let (mut best, mut at) = (0.0f64, 0usize);
-    for (k, v) in f.iter().enumerate() {
-        if v.abs() > best {
-            best = v.abs();
-            at = k;
-        }
+/// Sub-steps per time step in the peak refinement.
+const PEAK_SUBSTEPS: usize = 32;
+
+/// Local maxima of `|F|` this close (relative) to the largest sample are refined.
+const PEAK_CANDIDATE_BAND: f64 = 0.02;
+
+/// The largest `|F|` within one step either side of sample `peak_step`, found by re-running the
+/// channels from `currents` (the state at `peak_step - 1`) with `PEAK_SUBSTEPS` exact sub-steps
+/// a step and the channel constants evaluated at every sub-step. Needed because the square
+/// profile's force has corners, often at the peak, which no interpolation of samples resolves.
+fn refine_peak(
+    p: &Prepared<'_>,
+    ch: &Channels,
+    currents: &[f64; MAX_CHANNELS],
+    peak_step: usize,
+    h: f64,
+) -> f64 {
+    let m = p.channels;
+    let sub = h / PEAK_SUBSTEPS as f64;
+    let mut a = [0.0; MAX_CHANNELS];
+    let mut c1 = [0.0; MAX_CHANNELS];
+    let mut c0 = [0.0; MAX_CHANNELS];
+    for c in 0..m {
+        let (rw, rl, l) = ch.parameters(c);
+        let rt = rw + rl;
+        let z = if l > 0.0 { sub * rt / l } else { f64::INFINITY };
+        let (ac, c1c, c0c) = foh_coefficients(z);
+        a[c] = ac;
+        c1[c] = c1c / rt;
+        c0[c] = c0c / rt;
     }
-    let y0 = f[(at + n - 1) % n].abs();
-    let y1 = best;
-    let y2 = f[(at + 1) % n].abs();
-    let curvature = y0 - 2.0 * y1 + y2;
-    if curvature < 0.0 {
-        let offset = 0.5 * (y0 - y2) / curvature;
-        if offset.abs() <= 1.0 {
-            return (y1 - 0.25 * (y0 - y2) * offset).max(best);
+    let mut grads = [0.0; MAX_COILS];
+    let mut k = [0.0; MAX_CHANNELS];
+    let t_start = (peak_step as f64 - 1.0) * h;
+    let constants = |t: f64, k: &mut [f64; MAX_CHANNELS], grads: &mut [f64; MAX_COILS]| {
+        let x = p.machine.armature_offset + p.amplitude * (p.omega * t).sin();
+        p.machine.layout.linkage_gradients(x, grads);
+        p.machine.channel_constants(p.connection, grads, k);
+        p.amplitude * p.omega * (p.omega * t).cos()
+    };
+    let mut i = *currents;
+    let mut v = constants(t_start, &mut k, &mut grads);
+    let mut u_prev = [0.0; MAX_CHANNELS];
+    for c in 0..m {
+        u_prev[c] = -k[c] * v;
+    }
+    let mut best = 0.0f64;
+    for s in 1..=2 * PEAK_SUBSTEPS {
+        v = constants(t_start + s as f64 * sub, &mut k, &mut grads);
+        let mut force = 0.0;
+        for c in 0..m {
+            let u = -k[c] * v;
+            i[c] = a[c] * i[c] + c1[c] * u + c0[c] * u_prev[c];
+            u_prev[c] = u;
+            force += i[c] * k[c];
         }
+        best = best.max(force.abs());
     }
     best
 }
@@ -318,10 +373,13 @@ mod tests {
 
     #[test]
     fn foh_limits() {
-        // Small z: coefficients of the trapezoidal rule, c1 = c0 = z / 2.
-        let (a, c1, c0) = foh_coefficients(1e-6);
-        assert!((a - (1.0 - 1e-6)).abs() < 1e-15);
-        assert!((c1 - 0.5e-6).abs() < 1e-15 && (c0 - 0.5e-6).abs() < 1e-15);
+        // Small z: the series a = 1 - z + z^2/2, c1 = z/2 - z^2/6, c0 = z/2 - z^2/3 (the
+        // trapezoidal rule to first order).
+        let z = 1e-6;
+        let (a, c1, c0) = foh_coefficients(z);
+        assert!((a - (1.0 - z + 0.5 * z * z)).abs() < 1e-16);
+        assert!((c1 - (0.5 * z - z * z / 6.0)).abs() < 1e-18, "{c1}");
+        assert!((c0 - (0.5 * z - z * z / 3.0)).abs() < 1e-18, "{c0}");
         // Constant forcing: i -> a i + (1 - a) u / R exactly.
         for &z in &[1e-4, 1e-3, 0.5, 3.0, 40.0] {
             let (a, c1, c0) = foh_coefficients(z);
