@@ -21,6 +21,8 @@ pub mod field;
 pub mod force;
 pub mod moments;
 pub mod quadrature;
+pub mod tubular;
+pub mod winding;
 
 pub use body::{Body, Coil, Magnet};
 pub use error::GeometryError;
