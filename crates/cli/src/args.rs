@@ -29,6 +29,19 @@ pub enum Command {
     Field(FieldArgs),
     /// Axial force between two coaxial bodies.
     Force(ForceArgs),
+    /// Merge sweep shards (with their manifests) into the table an unsharded run writes.
+    Merge(MergeArgs),
+}
+
+/// Arguments of `hevis merge`.
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// The merged output (.csv or .mcap, as the shards).
+    #[arg(short = 'o', long = "output")]
+    pub output: PathBuf,
+    /// The shard files; each needs its FILE.manifest.json beside it.
+    #[arg(required = true)]
+    pub shards: Vec<PathBuf>,
 }
 
 /// `hevis kernel ...`

@@ -9,6 +9,7 @@
 pub mod args;
 pub mod commands;
 pub mod error;
+pub mod models;
 pub mod output;
 pub mod spec;
 pub mod sweep;

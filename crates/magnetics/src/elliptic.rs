@@ -136,7 +136,7 @@ const MAX_STEPS: usize = 64;
 /// through Bulirsch's Landen iteration as the running numerator coefficients `cc`, `ss` and the
 /// square-rooted characteristic `pp`.
 #[derive(Clone, Copy)]
-struct Lane {
+pub(crate) struct Lane {
     pp: f64,
     cc: f64,
     ss: f64,
@@ -163,6 +163,21 @@ impl Lane {
             (pp, cc, -q * inv_g * inv_g * r + cc * pp, r)
         };
         Lane::first_step(kc, pp, cc, ss, r)
+    }
+
+    /// A lane for `p > 0` given `sqrt(p)`, after its first step.
+    #[inline(always)]
+    pub(crate) fn positive(kc: f64, sqrt_p: f64, c: f64, s: f64) -> Lane {
+        let r = 1.0 / sqrt_p;
+        Lane::first_step(kc, sqrt_p, c, s * r, r)
+    }
+
+    /// A lane whose state after the first step the caller computed exactly from the geometry
+    /// (where the generic step would cancel): for `p = 1` that state is
+    /// `pp = 1 + kc, cc = c + s, ss = 2 (s + c kc)`.
+    #[inline(always)]
+    pub(crate) fn stepped(pp: f64, cc: f64, ss: f64) -> Lane {
+        Lane { pp, cc, ss }
     }
 
     /// The first step from `(pp, cc, ss)` with `r = 1/pp`.
@@ -243,6 +258,13 @@ fn cel_core(kc: f64, p: f64, c: f64, s: f64) -> f64 {
     let mut lanes = [Lane::start(kc, p, c, s)];
     let (em, gk) = landen(kc, &mut lanes);
     lanes[0].finish(em, gk)
+}
+
+/// The integrals of several lanes of one modulus `0 < kc <= 1` from one shared iteration.
+#[inline(always)]
+pub(crate) fn cel_lanes<const N: usize>(kc: f64, mut lanes: [Lane; N]) -> [f64; N] {
+    let (em, gk) = landen(kc, &mut lanes);
+    lanes.map(|lane| lane.finish(em, gk))
 }
 
 /// Two integrals `cel(kc, pa, ca, sa)` and `cel(kc, pb, cb, sb)` of one modulus from one

@@ -57,7 +57,7 @@
 //! faster than each face term).
 
 use crate::body::{check_disjoint, Body, Radial};
-use crate::elliptic::cel_pair_positive;
+use crate::elliptic::{cel_lanes, cel_pair_positive, Lane};
 use crate::quadrature::GaussLegendre;
 use crate::{GeometryError, MU0};
 
@@ -263,6 +263,89 @@ fn split_integral(
         }
     }
     total
+}
+
+/// `U1(R1, R2, d)` (m³), an antiderivative of [`face_pair`] in `d`: `U1(d) - U1(0) = ∫_0^d W`.
+///
+/// `U1 = 4 R1 R2 / (3 d3) [cel(kc, 1, d3², 3d² - D) - 3 d² cel(kc, p, 1, 0)]` with the same
+/// `kc`, `p`, `d3`, `D` as [`face_pair`], so one shared iteration gives it. The `p = 1` integral's
+/// first Landen step is done from the geometry: its coefficients are `c + s = 4 R1 R2 + 3 d²` and
+/// `s + c kc = 3 d² + 4 R1 R2 sqrt(D) / (d3 + sqrt(D))`, both sums of positive terms. Derived by
+/// integrating the Hankel form of `W` and verified against quadrature of `W` in mpmath to 25
+/// digits (`scripts/reference_inductance.py`). Even in `d`; `U1(R, R, 0) = 8 R³/3`.
+///
+/// The mutual inductance of two coaxial current sheets (radii `R1`, `R2`, `N1`, `N2` turns,
+/// heights `h1`, `h2`) follows from it: `M = -(mu0 N1 N2 / (2 h1 h2)) Σ_faces s1 s2 U1(z2f - z1f)`.
+pub fn face_pair_potential(r1: f64, r2: f64, d: f64) -> f64 {
+    let a2 = d * d;
+    let sum = r1 + r2;
+    let diff = r1 - r2;
+    let q = 4.0 * r1 * r2;
+    if q == 0.0 {
+        return 0.0;
+    }
+    let d3_sq = sum * sum + a2;
+    let near_sq = diff * diff + a2;
+    if near_sq == 0.0 {
+        return 2.0 * q * r1 / 3.0;
+    }
+    let d3 = d3_sq.sqrt();
+    let near = near_sq.sqrt();
+    let kc = near / d3;
+    // Lane a is cel(kc, 1, d3², 3d² - D) / d3², stepped analytically.
+    let lane_a = Lane::stepped(
+        1.0 + kc,
+        (q + 3.0 * a2) / d3_sq,
+        2.0 * (3.0 * a2 + q * near / (d3 + near)) / d3_sq,
+    );
+    let value = if diff != 0.0 && a2 != 0.0 {
+        let [a, b] = cel_lanes(
+            kc,
+            [lane_a, Lane::positive(kc, sum * kc / diff.abs(), 1.0, 0.0)],
+        );
+        d3_sq * a - 3.0 * a2 * b
+    } else {
+        let [a] = cel_lanes(kc, [lane_a]);
+        d3_sq * a
+    };
+    q / (3.0 * d3) * value
+}
+
+/// Self-inductance (H) of an air-core coil of `turns` turns spread uniformly over the section
+/// `r_inner..r_outer` by `height` (a current sheet when the radii are equal).
+///
+/// `L = (mu0 N² / (h² w²)) ∫∫ V(ρ1, ρ2) dρ1 dρ2` over the winding's radial build `w`, with
+/// `V = U1(h) - U1(0)` the coincident-sheet function of [`face_pair_potential`] (for one sheet,
+/// `L = mu0 N² V(R, R, h) / h²`, Lorenz's formula). `V` is symmetric with a kink on the
+/// diagonal, so the square is integrated as twice the triangle `ρ2 < ρ1`, the inner integral
+/// ending on the kink, each with the Gauss-Legendre `rule`.
+pub fn coil_self_inductance(
+    r_inner: f64,
+    r_outer: f64,
+    height: f64,
+    turns: f64,
+    rule: &GaussLegendre,
+) -> f64 {
+    let v = |a: f64, b: f64| face_pair_potential(a, b, height) - face_pair_potential(a, b, 0.0);
+    let scale = MU0 * turns * turns / (height * height);
+    let width = r_outer - r_inner;
+    if width == 0.0 {
+        return scale * v(r_outer, r_outer);
+    }
+    let triangle = rule.integrate(r_inner, r_outer, |rho1| {
+        rule.integrate(r_inner, rho1, |rho2| v(rho1, rho2))
+    });
+    scale * 2.0 * triangle / (width * width)
+}
+
+/// `dW/dd`, the derivative of [`face_pair`] with respect to the face separation (m).
+///
+/// Differentiating the Hankel representation of the disk-disk charge integral gives
+/// `dW/dd = (2/mu0) M(R1, R2, d)` with `M` Maxwell's mutual inductance of two loops on the faces'
+/// rims ([`loop_mutual_inductance`]); the tests check it against finite differences of `W`.
+/// Infinite for touching equal-radius faces (`W ~ d ln d` there).
+pub fn face_pair_derivative(r1: f64, r2: f64, d: f64) -> f64 {
+    2.0 / MU0 * loop_mutual_inductance(r1, r2, d)
 }
 
 /// Mutual inductance (H) of two coaxial circular loops of radii `a`, `b` (m), `d` apart.

@@ -21,6 +21,7 @@ pub mod field;
 pub mod force;
 pub mod moments;
 pub mod quadrature;
+pub mod stack;
 pub mod tubular;
 pub mod winding;
 

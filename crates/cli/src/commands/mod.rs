@@ -3,6 +3,8 @@
 pub mod field;
 pub mod force;
 pub mod kernel;
+pub mod merge;
+pub mod sweep;
 
 use crate::UsageError;
 

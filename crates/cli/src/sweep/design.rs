@@ -52,7 +52,9 @@ impl Sampler {
             "lhs" => Ok(Sampler::Lhs),
             "halton" => Ok(Sampler::Halton),
             "sobol" => Ok(Sampler::Sobol),
-            other => Err(UsageError(format!("--sample '{other}': expected lhs, halton or sobol"))),
+            other => Err(UsageError(format!(
+                "--sample '{other}': expected lhs, halton or sobol"
+            ))),
         }
     }
 
@@ -87,13 +89,17 @@ const SOBOL_MAX_DIMS: usize = 100;
 
 /// The first primes, one per Halton dimension.
 const PRIMES: [u64; 40] = [
-    2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71, 73, 79, 83, 89,
-    97, 101, 103, 107, 109, 113, 127, 131, 137, 139, 149, 151, 157, 163, 167, 173,
+    2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47, 53, 59, 61, 67, 71, 73, 79, 83, 89, 97,
+    101, 103, 107, 109, 113, 127, 131, 137, 139, 149, 151, 157, 163, 167, 173,
 ];
 
 impl Design {
     /// A design over `inputs` with one spec each.
-    pub fn new(inputs: &[Input], specs: Vec<ParamSpec>, kind: DesignKind) -> Result<Design, UsageError> {
+    pub fn new(
+        inputs: &[Input],
+        specs: Vec<ParamSpec>,
+        kind: DesignKind,
+    ) -> Result<Design, UsageError> {
         assert_eq!(inputs.len(), specs.len(), "one spec per input");
         let kinds: Vec<InputKind> = inputs.iter().map(|i| i.kind).collect();
         let mut strides = vec![0u64; specs.len()];
@@ -107,13 +113,21 @@ impl Design {
                     len = len
                         .checked_mul(specs[i].count() as u64)
                         .filter(|&n| n <= MAX_POINTS)
-                        .ok_or_else(|| UsageError(format!("the factorial design has more than {MAX_POINTS} points")))?;
+                        .ok_or_else(|| {
+                            UsageError(format!(
+                                "the factorial design has more than {MAX_POINTS} points"
+                            ))
+                        })?;
                 }
                 len
             }
-            DesignKind::Sampled { method, samples, .. } => {
+            DesignKind::Sampled {
+                method, samples, ..
+            } => {
                 if *samples < 1 || *samples > MAX_POINTS {
-                    return Err(UsageError(format!("--samples {samples}: must be between 1 and {MAX_POINTS}")));
+                    return Err(UsageError(format!(
+                        "--samples {samples}: must be between 1 and {MAX_POINTS}"
+                    )));
                 }
                 if swept.is_empty() {
                     return Err(UsageError::new(
@@ -122,21 +136,38 @@ impl Design {
                 }
                 match method {
                     Sampler::Halton if swept.len() > PRIMES.len() => {
-                        return Err(UsageError(format!("--sample halton supports at most {} swept inputs", PRIMES.len())));
+                        return Err(UsageError(format!(
+                            "--sample halton supports at most {} swept inputs",
+                            PRIMES.len()
+                        )));
                     }
                     Sampler::Sobol => {
                         if swept.len() > SOBOL_MAX_DIMS {
-                            return Err(UsageError(format!("--sample sobol supports at most {SOBOL_MAX_DIMS} swept inputs")));
+                            return Err(UsageError(format!(
+                                "--sample sobol supports at most {SOBOL_MAX_DIMS} swept inputs"
+                            )));
                         }
                         let params = sobol::params::JoeKuoD6::minimal();
-                        sobol_directions = sobol::Sobol::<f64>::init_direction_vals::<u32>(swept.len(), 64, &params);
+                        sobol_directions = sobol::Sobol::<f64>::init_direction_vals::<u32>(
+                            swept.len(),
+                            64,
+                            &params,
+                        );
                     }
                     _ => {}
                 }
                 *samples
             }
         };
-        Ok(Design { specs, kinds, kind, len, strides, swept, sobol_directions })
+        Ok(Design {
+            specs,
+            kinds,
+            kind,
+            len,
+            strides,
+            swept,
+            sobol_directions,
+        })
     }
 
     /// Number of design points.
@@ -168,7 +199,11 @@ impl Design {
                     values[i] = spec.value(digit as usize);
                 }
             }
-            DesignKind::Sampled { method, samples, seed } => {
+            DesignKind::Sampled {
+                method,
+                samples,
+                seed,
+            } => {
                 for (i, spec) in self.specs.iter().enumerate() {
                     values[i] = spec.value(0);
                 }
@@ -176,7 +211,9 @@ impl Design {
                     let u = match method {
                         Sampler::Lhs => lhs(index, dim as u64, samples, seed),
                         Sampler::Halton => halton(index + 1, dim, seed),
-                        Sampler::Sobol => sobol_point(&self.sobol_directions[dim], index, dim as u64, seed),
+                        Sampler::Sobol => {
+                            sobol_point(&self.sobol_directions[dim], index, dim as u64, seed)
+                        }
                     };
                     values[i] = self.map_unit(i, u);
                 }
@@ -188,7 +225,9 @@ impl Design {
     fn map_unit(&self, i: usize, u: f64) -> f64 {
         let spec = &self.specs[i];
         let value = match spec {
-            ParamSpec::List(values) => values[((u * values.len() as f64) as usize).min(values.len() - 1)],
+            ParamSpec::List(values) => {
+                values[((u * values.len() as f64) as usize).min(values.len() - 1)]
+            }
             ParamSpec::Log { start, end, .. } => (start.ln() + (end.ln() - start.ln()) * u).exp(),
             _ => {
                 let (lo, hi) = spec.range();
@@ -208,7 +247,11 @@ impl Design {
     pub fn canonical(&self) -> String {
         match &self.kind {
             DesignKind::Factorial => "factorial".to_string(),
-            DesignKind::Sampled { method, samples, seed } => format!("{}:{samples}:{seed}", method.name()),
+            DesignKind::Sampled {
+                method,
+                samples,
+                seed,
+            } => format!("{}:{samples}:{seed}", method.name()),
         }
     }
 }
@@ -222,7 +265,10 @@ fn mix(mut z: u64) -> u64 {
 
 /// A hash of `(seed, a, b)` to 64 bits.
 fn hash3(seed: u64, a: u64, b: u64) -> u64 {
-    mix(mix(mix(seed ^ 0x9E37_79B9_7F4A_7C15).wrapping_add(a) ^ 0xD1B5_4A32_D192_ED03).wrapping_add(b))
+    mix(
+        mix(mix(seed ^ 0x9E37_79B9_7F4A_7C15).wrapping_add(a) ^ 0xD1B5_4A32_D192_ED03)
+            .wrapping_add(b),
+    )
 }
 
 /// The top 53 bits of `x` as a number in `[0, 1)`.
@@ -294,7 +340,12 @@ mod tests {
     use crate::sweep::Domain;
 
     fn input(name: &'static str) -> Input {
-        Input { name, help: "", default: "0", kind: InputKind::Number(Domain::ANY) }
+        Input {
+            name,
+            help: "",
+            default: "0",
+            kind: InputKind::Number(Domain::ANY),
+        }
     }
 
     #[test]
@@ -312,7 +363,10 @@ mod tests {
     #[test]
     fn factorial_order_first_input_slowest() {
         let inputs = [input("a"), input("b")];
-        let specs = vec![ParamSpec::List(vec![1.0, 2.0]), ParamSpec::List(vec![10.0, 20.0, 30.0])];
+        let specs = vec![
+            ParamSpec::List(vec![1.0, 2.0]),
+            ParamSpec::List(vec![10.0, 20.0, 30.0]),
+        ];
         let design = Design::new(&inputs, specs, DesignKind::Factorial).unwrap();
         assert_eq!(design.len(), 6);
         let mut v = [0.0; 2];
@@ -323,9 +377,29 @@ mod tests {
     #[test]
     fn lhs_fills_every_stratum_once() {
         let inputs = [input("a"), input("b")];
-        let specs = vec![ParamSpec::Linear { start: 0.0, end: 1.0, count: 2 }, ParamSpec::Linear { start: 0.0, end: 1.0, count: 2 }];
+        let specs = vec![
+            ParamSpec::Linear {
+                start: 0.0,
+                end: 1.0,
+                count: 2,
+            },
+            ParamSpec::Linear {
+                start: 0.0,
+                end: 1.0,
+                count: 2,
+            },
+        ];
         let n = 97;
-        let design = Design::new(&inputs, specs, DesignKind::Sampled { method: Sampler::Lhs, samples: n, seed: 7 }).unwrap();
+        let design = Design::new(
+            &inputs,
+            specs,
+            DesignKind::Sampled {
+                method: Sampler::Lhs,
+                samples: n,
+                seed: 7,
+            },
+        )
+        .unwrap();
         for dim in 0..2 {
             let mut seen = vec![false; n as usize];
             let mut v = [0.0; 2];
@@ -342,10 +416,35 @@ mod tests {
     fn samplers_are_uniform_enough_and_seeded() {
         for method in [Sampler::Lhs, Sampler::Halton, Sampler::Sobol] {
             let inputs = [input("a"), input("b"), input("c")];
-            let specs = vec![ParamSpec::Linear { start: 0.0, end: 1.0, count: 2 }; 3];
+            let specs = vec![
+                ParamSpec::Linear {
+                    start: 0.0,
+                    end: 1.0,
+                    count: 2
+                };
+                3
+            ];
             let n = 4096;
-            let design = Design::new(&inputs, specs.clone(), DesignKind::Sampled { method, samples: n, seed: 1 }).unwrap();
-            let other = Design::new(&inputs, specs, DesignKind::Sampled { method, samples: n, seed: 2 }).unwrap();
+            let design = Design::new(
+                &inputs,
+                specs.clone(),
+                DesignKind::Sampled {
+                    method,
+                    samples: n,
+                    seed: 1,
+                },
+            )
+            .unwrap();
+            let other = Design::new(
+                &inputs,
+                specs,
+                DesignKind::Sampled {
+                    method,
+                    samples: n,
+                    seed: 2,
+                },
+            )
+            .unwrap();
             let (mut v, mut w) = ([0.0; 3], [0.0; 3]);
             let mut mean = [0.0; 3];
             let mut differ = false;

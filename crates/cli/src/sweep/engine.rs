@@ -39,11 +39,16 @@ pub struct Run<'a> {
 /// is written; the first failing point (lowest index) is reported.
 pub fn check(run: &Run) -> Result<(), UsageError> {
     let n_inputs = run.model.inputs().len();
-    let failure = (run.range.start..run.range.end).into_par_iter().find_map_first(|index| {
-        let mut values = vec![0.0; n_inputs];
-        run.design.point(index, &mut values);
-        run.model.check(&values).err().map(|message| (index, message))
-    });
+    let failure = (run.range.start..run.range.end)
+        .into_par_iter()
+        .find_map_first(|index| {
+            let mut values = vec![0.0; n_inputs];
+            run.design.point(index, &mut values);
+            run.model
+                .check(&values)
+                .err()
+                .map(|message| (index, message))
+        });
     match failure {
         Some((index, message)) => Err(UsageError(format!("design point {index}: {message}"))),
         None => Ok(()),
@@ -71,7 +76,11 @@ pub fn execute<E: Encoder>(
             .map(|first| {
                 let last = (first + BLOCK_ROWS).min(end);
                 let rows = (last - first) as usize;
-                let mut block = Block { first_index: first, values: vec![f64::NAN; rows * width], status: Vec::with_capacity(rows) };
+                let mut block = Block {
+                    first_index: first,
+                    values: vec![f64::NAN; rows * width],
+                    status: Vec::with_capacity(rows),
+                };
                 for (r, index) in (first..last).enumerate() {
                     let row = &mut block.values[r * width..(r + 1) * width];
                     let (inputs, outputs) = row.split_at_mut(n_inputs);
@@ -86,7 +95,12 @@ pub fn execute<E: Encoder>(
             if let Some(obs) = observer.as_deref_mut() {
                 for r in 0..block.rows() {
                     let row = &block.values[r * width..(r + 1) * width];
-                    obs.observe(block.first_index + r as u64, &row[..n_inputs], &row[n_inputs..], &block.status[r]);
+                    obs.observe(
+                        block.first_index + r as u64,
+                        &row[..n_inputs],
+                        &row[n_inputs..],
+                        &block.status[r],
+                    );
                 }
             }
             writer.write(encoded)?;
@@ -104,11 +118,16 @@ pub fn execute<E: Encoder>(
 }
 
 fn block_starts(start: u64, end: u64) -> Vec<u64> {
-    (0..(end - start).div_ceil(BLOCK_ROWS)).map(|k| start + k * BLOCK_ROWS).collect()
+    (0..(end - start).div_ceil(BLOCK_ROWS))
+        .map(|k| start + k * BLOCK_ROWS)
+        .collect()
 }
 
 fn progress_bar(total: u64) -> indicatif::ProgressBar {
-    let bar = indicatif::ProgressBar::with_draw_target(Some(total), indicatif::ProgressDrawTarget::stderr());
+    let bar = indicatif::ProgressBar::with_draw_target(
+        Some(total),
+        indicatif::ProgressDrawTarget::stderr(),
+    );
     if let Ok(style) = indicatif::ProgressStyle::with_template(
         "{bar:40} {pos}/{len} design points  {per_sec}  ETA {eta}",
     ) {

@@ -50,33 +50,66 @@ impl Domain {
     /// Any finite number.
     pub const ANY: Domain = Domain::closed(f64::MIN, f64::MAX);
     /// Strictly positive numbers.
-    pub const POSITIVE: Domain =
-        Domain { min: 0.0, min_inclusive: false, max: f64::MAX, max_inclusive: true, integer: false };
+    pub const POSITIVE: Domain = Domain {
+        min: 0.0,
+        min_inclusive: false,
+        max: f64::MAX,
+        max_inclusive: true,
+        integer: false,
+    };
     /// Non-negative numbers.
     pub const NON_NEGATIVE: Domain = Domain::closed(0.0, f64::MAX);
     /// The open unit interval `(0, 1)`.
-    pub const OPEN_UNIT: Domain =
-        Domain { min: 0.0, min_inclusive: false, max: 1.0, max_inclusive: false, integer: false };
+    pub const OPEN_UNIT: Domain = Domain {
+        min: 0.0,
+        min_inclusive: false,
+        max: 1.0,
+        max_inclusive: false,
+        integer: false,
+    };
 
     /// `[min, max]`.
     pub const fn closed(min: f64, max: f64) -> Domain {
-        Domain { min, min_inclusive: true, max, max_inclusive: true, integer: false }
+        Domain {
+            min,
+            min_inclusive: true,
+            max,
+            max_inclusive: true,
+            integer: false,
+        }
     }
 
     /// `[min, max)`.
     pub const fn half_open(min: f64, max: f64) -> Domain {
-        Domain { min, min_inclusive: true, max, max_inclusive: false, integer: false }
+        Domain {
+            min,
+            min_inclusive: true,
+            max,
+            max_inclusive: false,
+            integer: false,
+        }
     }
 
     /// The same interval restricted to whole numbers.
     pub const fn integers(self) -> Domain {
-        Domain { integer: true, ..self }
+        Domain {
+            integer: true,
+            ..self
+        }
     }
 
     /// Whether `x` lies in the domain.
     pub fn contains(&self, x: f64) -> bool {
-        let above = if self.min_inclusive { x >= self.min } else { x > self.min };
-        let below = if self.max_inclusive { x <= self.max } else { x < self.max };
+        let above = if self.min_inclusive {
+            x >= self.min
+        } else {
+            x > self.min
+        };
+        let below = if self.max_inclusive {
+            x <= self.max
+        } else {
+            x < self.max
+        };
         x.is_finite() && above && below && (!self.integer || x.fract() == 0.0)
     }
 
@@ -85,8 +118,16 @@ impl Domain {
         let whole = if self.integer { "a whole number " } else { "" };
         match (self.min == f64::MIN, self.max == f64::MAX) {
             (true, true) => format!("{whole}finite"),
-            (false, true) => format!("{whole}{} {}", if self.min_inclusive { ">=" } else { ">" }, self.min),
-            (true, false) => format!("{whole}{} {}", if self.max_inclusive { "<=" } else { "<" }, self.max),
+            (false, true) => format!(
+                "{whole}{} {}",
+                if self.min_inclusive { ">=" } else { ">" },
+                self.min
+            ),
+            (true, false) => format!(
+                "{whole}{} {}",
+                if self.max_inclusive { "<=" } else { "<" },
+                self.max
+            ),
             (false, false) => format!(
                 "{whole}in {}{}, {}{}",
                 if self.min_inclusive { "[" } else { "(" },
@@ -151,7 +192,7 @@ impl Status {
 }
 
 /// A model the engine can sweep: a pure function from input values to output values.
-pub trait Model: Sync {
+pub trait Model: Send + Sync {
     /// The model's name as used on the command line (`hevis sweep NAME`).
     fn name(&self) -> &'static str;
     /// The inputs, in column order.

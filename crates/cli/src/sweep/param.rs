@@ -10,7 +10,7 @@
 //! Choice inputs take a name or `list:name1,name2`. Under a sampled design (`--sample`) a range's
 //! `A..B` is the interval the sampler draws from and `N` is ignored.
 
-use super::{InputKind, Input};
+use super::{Input, InputKind};
 use crate::UsageError;
 
 /// A parsed spec.
@@ -48,9 +48,16 @@ impl ParamSpec {
         let text = text.trim();
         if let InputKind::Choice(names) = input.kind {
             let index_of = |name: &str| {
-                names.iter().position(|n| *n == name).map(|i| i as f64).ok_or_else(|| {
-                    bad(format!("unknown value '{name}' (expected one of {})", names.join(", ")))
-                })
+                names
+                    .iter()
+                    .position(|n| *n == name)
+                    .map(|i| i as f64)
+                    .ok_or_else(|| {
+                        bad(format!(
+                            "unknown value '{name}' (expected one of {})",
+                            names.join(", ")
+                        ))
+                    })
             };
             return match text.strip_prefix("list:") {
                 Some(rest) => {
@@ -66,7 +73,10 @@ impl ParamSpec {
             };
         }
         let number = |s: &str, what: &str| -> Result<f64, UsageError> {
-            let v: f64 = s.trim().parse().map_err(|_| bad(format!("{what} '{s}' is not a number")))?;
+            let v: f64 = s
+                .trim()
+                .parse()
+                .map_err(|_| bad(format!("{what} '{s}' is not a number")))?;
             if v.is_finite() {
                 Ok(v)
             } else {
@@ -74,7 +84,10 @@ impl ParamSpec {
             }
         };
         let count = |s: &str| -> Result<usize, UsageError> {
-            let n: i64 = s.trim().parse().map_err(|_| bad(format!("N '{s}' is not a whole number")))?;
+            let n: i64 = s
+                .trim()
+                .parse()
+                .map_err(|_| bad(format!("N '{s}' is not a whole number")))?;
             if n < 1 {
                 return Err(bad(format!("N = {n} must be at least 1")));
             }
@@ -85,7 +98,11 @@ impl ParamSpec {
             if parts.len() != 3 {
                 return Err(bad("expected lin:A:B:N".into()));
             }
-            ParamSpec::Linear { start: number(parts[0], "A")?, end: number(parts[1], "B")?, count: count(parts[2])? }
+            ParamSpec::Linear {
+                start: number(parts[0], "A")?,
+                end: number(parts[1], "B")?,
+                count: count(parts[2])?,
+            }
         } else if let Some(rest) = text.strip_prefix("log:") {
             let parts: Vec<&str> = rest.split(':').collect();
             if parts.len() != 3 {
@@ -95,25 +112,40 @@ impl ParamSpec {
             if start <= 0.0 || end <= 0.0 {
                 return Err(bad("log ranges need A > 0 and B > 0".into()));
             }
-            ParamSpec::Log { start, end, count: count(parts[2])? }
+            ParamSpec::Log {
+                start,
+                end,
+                count: count(parts[2])?,
+            }
         } else if let Some(rest) = text.strip_prefix("list:") {
-            let values: Result<Vec<f64>, UsageError> = rest.split(',').map(|s| number(s, "value")).collect();
+            let values: Result<Vec<f64>, UsageError> =
+                rest.split(',').map(|s| number(s, "value")).collect();
             ParamSpec::List(values?)
         } else if text.contains(':') {
-            return Err(bad("expected a number, lin:A:B:N, log:A:B:N or list:A,B,C".into()));
+            return Err(bad(
+                "expected a number, lin:A:B:N, log:A:B:N or list:A,B,C".into()
+            ));
         } else {
             ParamSpec::Constant(number(text, "value")?)
         };
         if let InputKind::Number(domain) = input.kind {
             for value in spec.extremes() {
                 if !domain.contains(value) {
-                    return Err(bad(format!("{value} is out of range: {} must be {}", input.name, domain.describe())));
+                    return Err(bad(format!(
+                        "{value} is out of range: {} must be {}",
+                        input.name,
+                        domain.describe()
+                    )));
                 }
             }
             if let ParamSpec::List(values) = &spec {
                 for &value in values {
                     if !domain.contains(value) {
-                        return Err(bad(format!("{value} is out of range: {} must be {}", input.name, domain.describe())));
+                        return Err(bad(format!(
+                            "{value} is out of range: {} must be {}",
+                            input.name,
+                            domain.describe()
+                        )));
                     }
                 }
             }
@@ -161,7 +193,9 @@ impl ParamSpec {
     fn extremes(&self) -> [f64; 2] {
         match self {
             ParamSpec::Constant(v) => [*v, *v],
-            ParamSpec::Linear { start, end, .. } | ParamSpec::Log { start, end, .. } => [*start, *end],
+            ParamSpec::Linear { start, end, .. } | ParamSpec::Log { start, end, .. } => {
+                [*start, *end]
+            }
             ParamSpec::List(values) => {
                 let lo = values.iter().copied().fold(f64::INFINITY, f64::min);
                 let hi = values.iter().copied().fold(f64::NEG_INFINITY, f64::max);
@@ -179,10 +213,21 @@ impl ParamSpec {
         };
         match self {
             ParamSpec::Constant(v) => name(*v),
-            ParamSpec::Linear { start, end, count } => format!("lin:{}:{}:{count}", num(*start), num(*end)),
-            ParamSpec::Log { start, end, count } => format!("log:{}:{}:{count}", num(*start), num(*end)),
+            ParamSpec::Linear { start, end, count } => {
+                format!("lin:{}:{}:{count}", num(*start), num(*end))
+            }
+            ParamSpec::Log { start, end, count } => {
+                format!("log:{}:{}:{count}", num(*start), num(*end))
+            }
             ParamSpec::List(values) => {
-                format!("list:{}", values.iter().map(|&v| name(v)).collect::<Vec<_>>().join(","))
+                format!(
+                    "list:{}",
+                    values
+                        .iter()
+                        .map(|&v| name(v))
+                        .collect::<Vec<_>>()
+                        .join(",")
+                )
             }
         }
     }
@@ -205,21 +250,48 @@ mod tests {
     use super::*;
     use crate::sweep::Domain;
 
-    const RATIO: Input = Input { name: "b_over_a", help: "", default: "0.6", kind: InputKind::Number(Domain::OPEN_UNIT) };
-    const CHOICE: Input = Input { name: "connection", help: "", default: "standard", kind: InputKind::Choice(&["standard", "star", "delta"]) };
+    const RATIO: Input = Input {
+        name: "b_over_a",
+        help: "",
+        default: "0.6",
+        kind: InputKind::Number(Domain::OPEN_UNIT),
+    };
+    const CHOICE: Input = Input {
+        name: "connection",
+        help: "",
+        default: "standard",
+        kind: InputKind::Choice(&["standard", "star", "delta"]),
+    };
 
     #[test]
     fn parses_every_form() {
-        assert_eq!(ParamSpec::parse(&RATIO, "0.6").unwrap(), ParamSpec::Constant(0.6));
+        assert_eq!(
+            ParamSpec::parse(&RATIO, "0.6").unwrap(),
+            ParamSpec::Constant(0.6)
+        );
         let lin = ParamSpec::parse(&RATIO, "lin:0.1:0.9:5").unwrap();
         assert_eq!((lin.count(), lin.value(0), lin.value(4)), (5, 0.1, 0.9));
         assert!((lin.value(2) - 0.5).abs() < 1e-16);
         let log = ParamSpec::parse(&RATIO, "log:0.01:0.1:3").unwrap();
-        assert!((log.value(1) - 0.1f64.sqrt() * 0.1f64.sqrt() * 0.316_227_766_016_837_94).abs() < 1e-12 || (log.value(1) - 0.031_622_776_601_683_79).abs() < 1e-15);
+        assert!(
+            (log.value(1) - 0.1f64.sqrt() * 0.1f64.sqrt() * 0.316_227_766_016_837_94).abs() < 1e-12
+                || (log.value(1) - 0.031_622_776_601_683_79).abs() < 1e-15
+        );
         assert_eq!(log.value(2), 0.1);
-        assert_eq!(ParamSpec::parse(&RATIO, "list:0.2,0.4").unwrap(), ParamSpec::List(vec![0.2, 0.4]));
-        assert_eq!(ParamSpec::parse(&CHOICE, "list:star,delta").unwrap(), ParamSpec::List(vec![1.0, 2.0]));
-        assert_eq!(ParamSpec::parse(&CHOICE, "delta").unwrap().canonical(&CHOICE), "delta");
+        assert_eq!(
+            ParamSpec::parse(&RATIO, "list:0.2,0.4").unwrap(),
+            ParamSpec::List(vec![0.2, 0.4])
+        );
+        assert_eq!(
+            ParamSpec::parse(&CHOICE, "list:star,delta").unwrap(),
+            ParamSpec::List(vec![1.0, 2.0])
+        );
+        assert_eq!(
+            ParamSpec::parse(&CHOICE, "delta")
+                .unwrap()
+                .canonical(&CHOICE),
+            "delta"
+        );
     }
 
     #[test]
@@ -238,6 +310,9 @@ mod tests {
             assert!(err.starts_with("--b-over-a"), "{err}");
             assert!(err.contains(needle), "{text}: {err}");
         }
-        assert!(ParamSpec::parse(&CHOICE, "triangle").unwrap_err().to_string().contains("expected one of standard, star, delta"));
+        assert!(ParamSpec::parse(&CHOICE, "triangle")
+            .unwrap_err()
+            .to_string()
+            .contains("expected one of standard, star, delta"));
     }
 }

@@ -32,15 +32,28 @@ impl Shard {
     /// The file name of this shard inside an output directory.
     pub fn file_name(&self, format: Format) -> String {
         let width = self.count.to_string().len().max(4);
-        format!("shard-{:0width$}-of-{:0width$}.{}", self.index, self.count, format.extension())
+        format!(
+            "shard-{:0width$}-of-{:0width$}.{}",
+            self.index,
+            self.count,
+            format.extension()
+        )
     }
 
     /// Parses `K/N`.
     pub fn parse(text: &str) -> Result<Shard, UsageError> {
         let bad = |why: &str| UsageError(format!("--shard '{text}': {why}"));
-        let (k, n) = text.split_once('/').ok_or_else(|| bad("expected K/N with 0 <= K < N"))?;
-        let k: u64 = k.trim().parse().map_err(|_| bad("K is not a whole number"))?;
-        let n: u64 = n.trim().parse().map_err(|_| bad("N is not a whole number"))?;
+        let (k, n) = text
+            .split_once('/')
+            .ok_or_else(|| bad("expected K/N with 0 <= K < N"))?;
+        let k: u64 = k
+            .trim()
+            .parse()
+            .map_err(|_| bad("K is not a whole number"))?;
+        let n: u64 = n
+            .trim()
+            .parse()
+            .map_err(|_| bad("N is not a whole number"))?;
         if n < 1 || k >= n {
             return Err(bad("expected K/N with 0 <= K < N"));
         }
@@ -51,36 +64,57 @@ impl Shard {
 /// The shard this process should run: `--shard K/N`, else a Slurm array task
 /// (`SLURM_ARRAY_TASK_ID` less `SLURM_ARRAY_TASK_MIN`, of `SLURM_ARRAY_TASK_COUNT`), else a
 /// Kubernetes Indexed Job (`JOB_COMPLETION_INDEX` of `--shards N`); `None` when none applies.
-pub fn resolve(flag: Option<&str>, shards: Option<u64>, env: &dyn Fn(&str) -> Option<String>) -> Result<Option<Shard>, UsageError> {
+pub fn resolve(
+    flag: Option<&str>,
+    shards: Option<u64>,
+    env: &dyn Fn(&str) -> Option<String>,
+) -> Result<Option<Shard>, UsageError> {
     if let Some(text) = flag {
         let shard = Shard::parse(text)?;
         if let Some(n) = shards.filter(|&n| n != shard.count) {
-            return Err(UsageError(format!("--shard {text} disagrees with --shards {n}")));
+            return Err(UsageError(format!(
+                "--shard {text} disagrees with --shards {n}"
+            )));
         }
         return Ok(Some(shard));
     }
     let number = |name: &str, value: String| -> Result<u64, UsageError> {
-        value.trim().parse().map_err(|_| UsageError(format!("{name}='{value}' is not a whole number")))
+        value
+            .trim()
+            .parse()
+            .map_err(|_| UsageError(format!("{name}='{value}' is not a whole number")))
     };
     if let Some(id) = env("SLURM_ARRAY_TASK_ID") {
         let id = number("SLURM_ARRAY_TASK_ID", id)?;
-        let count = env("SLURM_ARRAY_TASK_COUNT")
-            .ok_or_else(|| UsageError::new("SLURM_ARRAY_TASK_ID is set but SLURM_ARRAY_TASK_COUNT is not"))?;
+        let count = env("SLURM_ARRAY_TASK_COUNT").ok_or_else(|| {
+            UsageError::new("SLURM_ARRAY_TASK_ID is set but SLURM_ARRAY_TASK_COUNT is not")
+        })?;
         let count = number("SLURM_ARRAY_TASK_COUNT", count)?;
-        let min = env("SLURM_ARRAY_TASK_MIN").map(|v| number("SLURM_ARRAY_TASK_MIN", v)).transpose()?.unwrap_or(0);
+        let min = env("SLURM_ARRAY_TASK_MIN")
+            .map(|v| number("SLURM_ARRAY_TASK_MIN", v))
+            .transpose()?
+            .unwrap_or(0);
         let index = id.checked_sub(min).filter(|&k| k < count).ok_or_else(|| {
-            UsageError(format!("Slurm array task {id} (min {min}) is outside a {count}-task array"))
+            UsageError(format!(
+                "Slurm array task {id} (min {min}) is outside a {count}-task array"
+            ))
         })?;
         if let Some(n) = shards.filter(|&n| n != count) {
-            return Err(UsageError(format!("--shards {n} disagrees with SLURM_ARRAY_TASK_COUNT={count}")));
+            return Err(UsageError(format!(
+                "--shards {n} disagrees with SLURM_ARRAY_TASK_COUNT={count}"
+            )));
         }
         return Ok(Some(Shard { index, count }));
     }
     if let Some(index) = env("JOB_COMPLETION_INDEX") {
         let index = number("JOB_COMPLETION_INDEX", index)?;
-        let count = shards.ok_or_else(|| UsageError::new("JOB_COMPLETION_INDEX is set: give --shards N (the Job's completions)"))?;
+        let count = shards.ok_or_else(|| {
+            UsageError::new("JOB_COMPLETION_INDEX is set: give --shards N (the Job's completions)")
+        })?;
         if index >= count {
-            return Err(UsageError(format!("JOB_COMPLETION_INDEX={index} is not below --shards {count}")));
+            return Err(UsageError(format!(
+                "JOB_COMPLETION_INDEX={index} is not below --shards {count}"
+            )));
         }
         return Ok(Some(Shard { index, count }));
     }
@@ -128,12 +162,15 @@ pub fn manifest_path(data: &Path) -> PathBuf {
 /// SHA-256 of a file, as lowercase hex, with its size.
 pub fn file_digest(path: &Path) -> Result<(String, u64)> {
     use std::io::Read;
-    let mut file = std::fs::File::open(path).with_context(|| format!("reading {}", path.display()))?;
+    let mut file =
+        std::fs::File::open(path).with_context(|| format!("reading {}", path.display()))?;
     let mut hasher = Sha256::new();
     let mut buffer = vec![0u8; 1 << 20];
     let mut bytes = 0u64;
     loop {
-        let n = file.read(&mut buffer).with_context(|| format!("reading {}", path.display()))?;
+        let n = file
+            .read(&mut buffer)
+            .with_context(|| format!("reading {}", path.display()))?;
         if n == 0 {
             break;
         }
@@ -157,8 +194,10 @@ pub fn write_manifest(data: &Path, manifest: &Manifest) -> Result<()> {
     let path = manifest_path(data);
     let mut file = super::sink::AtomicFile::create(&path)?;
     let text = serde_json::to_string_pretty(manifest).context("encoding the manifest")?;
-    std::io::Write::write_all(file.file(), text.as_bytes()).with_context(|| format!("writing {}", path.display()))?;
-    std::io::Write::write_all(file.file(), b"\n").with_context(|| format!("writing {}", path.display()))?;
+    std::io::Write::write_all(file.file(), text.as_bytes())
+        .with_context(|| format!("writing {}", path.display()))?;
+    std::io::Write::write_all(file.file(), b"\n")
+        .with_context(|| format!("writing {}", path.display()))?;
     file.commit()
 }
 
@@ -166,16 +205,27 @@ pub fn write_manifest(data: &Path, manifest: &Manifest) -> Result<()> {
 pub fn read_verified(data: &Path) -> Result<Manifest, UsageError> {
     let path = manifest_path(data);
     let text = std::fs::read_to_string(&path).map_err(|e| {
-        UsageError(format!("{}: no readable manifest {} ({e}): not a complete hevis shard", data.display(), path.display()))
+        UsageError(format!(
+            "{}: no readable manifest {} ({e}): not a complete hevis shard",
+            data.display(),
+            path.display()
+        ))
     })?;
     let manifest: Manifest = serde_json::from_str(&text)
         .map_err(|e| UsageError(format!("{}: malformed manifest: {e}", path.display())))?;
-    let (sha, bytes) = file_digest(data).map_err(|e| UsageError(format!("{}: {e:#}", data.display())))?;
+    let (sha, bytes) =
+        file_digest(data).map_err(|e| UsageError(format!("{}: {e:#}", data.display())))?;
     if sha != manifest.sha256 || bytes != manifest.bytes {
-        return Err(UsageError(format!("{}: contents do not match its manifest (incomplete or modified)", data.display())));
+        return Err(UsageError(format!(
+            "{}: contents do not match its manifest (incomplete or modified)",
+            data.display()
+        )));
     }
     if manifest.rows != manifest.end - manifest.start {
-        return Err(UsageError(format!("{}: manifest row count disagrees with its range", data.display())));
+        return Err(UsageError(format!(
+            "{}: manifest row count disagrees with its range",
+            data.display()
+        )));
     }
     Ok(manifest)
 }
@@ -187,7 +237,9 @@ pub fn is_complete(data: &Path, spec_hash: &str, range: &std::ops::Range<u64>) -
 
 /// Checks that `manifests` belong to one sweep and tile its index range exactly once; returns
 /// them in index order.
-pub fn check_cover(mut shards: Vec<(PathBuf, Manifest)>) -> Result<Vec<(PathBuf, Manifest)>, UsageError> {
+pub fn check_cover(
+    mut shards: Vec<(PathBuf, Manifest)>,
+) -> Result<Vec<(PathBuf, Manifest)>, UsageError> {
     let Some((first_path, first)) = shards.first().cloned() else {
         return Err(UsageError::new("merge: no shard files given"));
     };
@@ -202,22 +254,38 @@ pub fn check_cover(mut shards: Vec<(PathBuf, Manifest)>) -> Result<Vec<(PathBuf,
             )));
         }
         if m.format != first.format {
-            return Err(UsageError(format!("{} is {} but {} is {}", path.display(), m.format, first_path.display(), first.format)));
+            return Err(UsageError(format!(
+                "{} is {} but {} is {}",
+                path.display(),
+                m.format,
+                first_path.display(),
+                first.format
+            )));
         }
     }
     shards.sort_by_key(|(_, m)| (m.start, m.end));
     let mut next = 0;
     for (path, m) in &shards {
         if m.start > next {
-            return Err(UsageError(format!("merge: design points {next}..{} are in no shard given", m.start)));
+            return Err(UsageError(format!(
+                "merge: design points {next}..{} are in no shard given",
+                m.start
+            )));
         }
         if m.start < next {
-            return Err(UsageError(format!("merge: {} overlaps the shards before it at design point {}", path.display(), m.start)));
+            return Err(UsageError(format!(
+                "merge: {} overlaps the shards before it at design point {}",
+                path.display(),
+                m.start
+            )));
         }
         next = m.end;
     }
     if next != first.total {
-        return Err(UsageError(format!("merge: design points {next}..{} are in no shard given", first.total)));
+        return Err(UsageError(format!(
+            "merge: design points {next}..{} are in no shard given",
+            first.total
+        )));
     }
     Ok(shards)
 }
@@ -233,9 +301,16 @@ pub fn load_shards(paths: &[PathBuf]) -> Result<Vec<(PathBuf, Manifest)>, UsageE
 
 /// The bytes of a CSV shard after its header line, checking the header against `expected`.
 pub fn csv_body<'a>(path: &Path, bytes: &'a [u8], expected_header: &[u8]) -> Result<&'a [u8]> {
-    let end = bytes.iter().position(|&b| b == b'\n').map(|i| i + 1).unwrap_or(bytes.len());
+    let end = bytes
+        .iter()
+        .position(|&b| b == b'\n')
+        .map(|i| i + 1)
+        .unwrap_or(bytes.len());
     if &bytes[..end] != expected_header {
-        bail!("{}: its header differs from the first shard's", path.display());
+        bail!(
+            "{}: its header differs from the first shard's",
+            path.display()
+        );
     }
     Ok(&bytes[end..])
 }
@@ -262,14 +337,32 @@ mod tests {
     #[test]
     fn environment_fallbacks() {
         let env = |pairs: &'static [(&'static str, &'static str)]| {
-            move |k: &str| pairs.iter().find(|(n, _)| *n == k).map(|(_, v)| v.to_string())
+            move |k: &str| {
+                pairs
+                    .iter()
+                    .find(|(n, _)| *n == k)
+                    .map(|(_, v)| v.to_string())
+            }
         };
-        let slurm = env(&[("SLURM_ARRAY_TASK_ID", "5"), ("SLURM_ARRAY_TASK_COUNT", "4"), ("SLURM_ARRAY_TASK_MIN", "2")]);
-        assert_eq!(resolve(None, None, &slurm).unwrap(), Some(Shard { index: 3, count: 4 }));
+        let slurm = env(&[
+            ("SLURM_ARRAY_TASK_ID", "5"),
+            ("SLURM_ARRAY_TASK_COUNT", "4"),
+            ("SLURM_ARRAY_TASK_MIN", "2"),
+        ]);
+        assert_eq!(
+            resolve(None, None, &slurm).unwrap(),
+            Some(Shard { index: 3, count: 4 })
+        );
         let k8s = env(&[("JOB_COMPLETION_INDEX", "2")]);
-        assert_eq!(resolve(None, Some(8), &k8s).unwrap(), Some(Shard { index: 2, count: 8 }));
+        assert_eq!(
+            resolve(None, Some(8), &k8s).unwrap(),
+            Some(Shard { index: 2, count: 8 })
+        );
         assert!(resolve(None, None, &k8s).is_err());
-        assert_eq!(resolve(Some("1/3"), None, &slurm).unwrap(), Some(Shard { index: 1, count: 3 }));
+        assert_eq!(
+            resolve(Some("1/3"), None, &slurm).unwrap(),
+            Some(Shard { index: 1, count: 3 })
+        );
         assert!(resolve(Some("3/3"), None, &env(&[])).is_err());
         assert_eq!(resolve(None, None, &env(&[])).unwrap(), None);
     }

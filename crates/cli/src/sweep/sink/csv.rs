@@ -29,7 +29,9 @@ impl Encoder for CsvEncoder {
     type Encoded = Vec<u8>;
 
     fn encode(&self, block: &Block) -> Vec<u8> {
-        let mut writer = ::csv::WriterBuilder::new().from_writer(Vec::with_capacity(block.rows() * 24 * self.layout.names.len()));
+        let mut writer = ::csv::WriterBuilder::new().from_writer(Vec::with_capacity(
+            block.rows() * 24 * self.layout.names.len(),
+        ));
         let mut number = ryu::Buffer::new();
         for r in 0..block.rows() {
             for c in 0..self.layout.names.len() {
@@ -59,15 +61,22 @@ enum Destination {
 impl CsvWriter {
     /// A writer that starts `file` with the header.
     pub fn to_file(mut file: AtomicFile, header: &[u8]) -> Result<CsvWriter> {
-        file.file().write_all(header).with_context(|| format!("writing {}", file.target().display()))?;
-        Ok(CsvWriter { sink: Destination::File(file) })
+        file.file()
+            .write_all(header)
+            .with_context(|| format!("writing {}", file.target().display()))?;
+        Ok(CsvWriter {
+            sink: Destination::File(file),
+        })
     }
 
     /// A writer on standard output that starts with the header.
     pub fn to_stdout(header: &[u8]) -> Result<CsvWriter> {
         let mut out = std::io::BufWriter::with_capacity(1 << 20, std::io::stdout());
-        out.write_all(header).context("writing to standard output")?;
-        Ok(CsvWriter { sink: Destination::Stdout(out) })
+        out.write_all(header)
+            .context("writing to standard output")?;
+        Ok(CsvWriter {
+            sink: Destination::Stdout(out),
+        })
     }
 }
 
@@ -76,9 +85,13 @@ impl BlockWriter<Vec<u8>> for CsvWriter {
         match &mut self.sink {
             Destination::File(f) => {
                 let target = f.target().display().to_string();
-                f.file().write_all(&encoded).with_context(|| format!("writing {target}"))
+                f.file()
+                    .write_all(&encoded)
+                    .with_context(|| format!("writing {target}"))
             }
-            Destination::Stdout(out) => out.write_all(&encoded).context("writing to standard output"),
+            Destination::Stdout(out) => out
+                .write_all(&encoded)
+                .context("writing to standard output"),
         }
     }
 

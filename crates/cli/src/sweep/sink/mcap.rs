@@ -27,7 +27,11 @@ pub struct McapEncoder {
 impl McapEncoder {
     /// An encoder for `layout`.
     pub fn new(layout: Layout) -> McapEncoder {
-        let keys = layout.names.iter().map(|n| format!("{}:", json_string(n))).collect();
+        let keys = layout
+            .names
+            .iter()
+            .map(|n| format!("{}:", json_string(n)))
+            .collect();
         McapEncoder { layout, keys }
     }
 
@@ -39,9 +43,16 @@ impl McapEncoder {
                 Source::Input(i, InputKind::Choice(_)) => ("\"string\"", model.inputs()[i].help),
                 Source::Input(i, InputKind::Number(_)) => ("\"number\"", model.inputs()[i].help),
                 Source::Output(j) => ("[\"number\", \"null\"]", model.outputs()[j].help),
-                Source::Status => ("\"string\"", "ok, a note on a legitimate empty output, or why the point failed"),
+                Source::Status => (
+                    "\"string\"",
+                    "ok, a note on a legitimate empty output, or why the point failed",
+                ),
             };
-            properties.push(format!("{}:{{\"type\":{kind},\"description\":{}}}", json_string(name), json_string(help)));
+            properties.push(format!(
+                "{}:{{\"type\":{kind},\"description\":{}}}",
+                json_string(name),
+                json_string(help)
+            ));
         }
         format!(
             "{{\"$schema\":\"https://json-schema.org/draft/2020-12/schema\",\"title\":{},\"type\":\"object\",\"properties\":{{{}}}}}",
@@ -71,7 +82,9 @@ impl Encoder for McapEncoder {
                 }
                 m.extend_from_slice(self.keys[c].as_bytes());
                 match cell(&self.layout, block, r, c) {
-                    Cell::Number(x) if x.is_finite() => m.extend_from_slice(number.format_finite(x).as_bytes()),
+                    Cell::Number(x) if x.is_finite() => {
+                        m.extend_from_slice(number.format_finite(x).as_bytes())
+                    }
                     Cell::Number(_) | Cell::Empty => m.extend_from_slice(b"null"),
                     Cell::Text(t) => m.extend_from_slice(json_string(t).as_bytes()),
                 }
@@ -108,7 +121,10 @@ impl RunInfo {
     /// The key-value map of the metadata record.
     pub fn metadata(&self) -> BTreeMap<String, String> {
         BTreeMap::from([
-            ("hevis_version".to_string(), env!("CARGO_PKG_VERSION").to_string()),
+            (
+                "hevis_version".to_string(),
+                env!("CARGO_PKG_VERSION").to_string(),
+            ),
             ("command_line".to_string(), self.command_line.clone()),
             ("spec".to_string(), self.spec.clone()),
             ("spec_hash".to_string(), self.spec_hash.clone()),
@@ -130,7 +146,13 @@ pub struct McapWriter {
 
 impl McapWriter {
     /// Starts the file: header, schema, channel and the metadata record.
-    pub fn create(file: AtomicFile, topic: &str, schema_name: &str, schema: &str, info: &RunInfo) -> Result<McapWriter> {
+    pub fn create(
+        file: AtomicFile,
+        topic: &str,
+        schema_name: &str,
+        schema: &str,
+        info: &RunInfo,
+    ) -> Result<McapWriter> {
         let (file, pending) = file.into_parts();
         let target = pending.target().display().to_string();
         let mut writer = mcap::WriteOptions::new()
@@ -144,16 +166,30 @@ impl McapWriter {
             .add_channel(schema_id, topic, "json", &BTreeMap::new())
             .with_context(|| format!("writing {target}"))?;
         writer
-            .write_metadata(&mcap::records::Metadata { name: "hevis".to_string(), metadata: info.metadata() })
+            .write_metadata(&mcap::records::Metadata {
+                name: "hevis".to_string(),
+                metadata: info.metadata(),
+            })
             .with_context(|| format!("writing {target}"))?;
-        Ok(McapWriter { writer, pending, channel })
+        Ok(McapWriter {
+            writer,
+            pending,
+            channel,
+        })
     }
 
     /// Writes one message for design index `index`.
     pub fn message(&mut self, index: u64, data: &[u8]) -> Result<()> {
         let time = (index + 1) * NANOS_PER_INDEX;
-        let header = mcap::records::MessageHeader { channel_id: self.channel, sequence: index as u32, log_time: time, publish_time: time };
-        self.writer.write_to_known_channel(&header, data).context("writing an MCAP message")
+        let header = mcap::records::MessageHeader {
+            channel_id: self.channel,
+            sequence: index as u32,
+            log_time: time,
+            publish_time: time,
+        };
+        self.writer
+            .write_to_known_channel(&header, data)
+            .context("writing an MCAP message")
     }
 
     /// Finishes the summary and renames the file into place.

@@ -54,7 +54,12 @@ impl Layout {
         }
         names.push("status");
         sources.push(Source::Status);
-        Layout { names, sources, inputs: model.inputs().len(), outputs: model.outputs().len() }
+        Layout {
+            names,
+            sources,
+            inputs: model.inputs().len(),
+            outputs: model.outputs().len(),
+        }
     }
 
     /// The columns named in `selection` (comma-separated), in that order.
@@ -71,12 +76,18 @@ impl Layout {
                 ))
             })?;
             if names.contains(&full.names[at]) {
-                return Err(UsageError(format!("--columns: column '{name}' given twice")));
+                return Err(UsageError(format!(
+                    "--columns: column '{name}' given twice"
+                )));
             }
             names.push(full.names[at]);
             sources.push(full.sources[at]);
         }
-        Ok(Layout { names, sources, ..full })
+        Ok(Layout {
+            names,
+            sources,
+            ..full
+        })
     }
 }
 
@@ -157,7 +168,9 @@ impl Format {
         match explicit {
             Some("csv") => Ok(Format::Csv),
             Some("mcap") => Ok(Format::Mcap),
-            Some(other) => Err(UsageError(format!("--format '{other}': expected csv or mcap"))),
+            Some(other) => Err(UsageError(format!(
+                "--format '{other}': expected csv or mcap"
+            ))),
             None => match path.and_then(|p| p.extension()).and_then(|e| e.to_str()) {
                 None | Some("csv") => Ok(Format::Csv),
                 Some("mcap") => Ok(Format::Mcap),
@@ -203,24 +216,40 @@ impl AtomicFile {
             .duration_since(std::time::UNIX_EPOCH)
             .map(|d| d.subsec_nanos())
             .unwrap_or(0);
-        let temporary =
-            dir.join(format!(".{}.{}-{stamp}.tmp", name.to_string_lossy(), std::process::id()));
+        let temporary = dir.join(format!(
+            ".{}.{}-{stamp}.tmp",
+            name.to_string_lossy(),
+            std::process::id()
+        ));
         let file = File::create(&temporary)
             .map_err(|e| UsageError(format!("{}: cannot write: {e}", target.display())))?;
-        Ok(AtomicFile { target: target.to_path_buf(), temporary, file: Some(BufWriter::with_capacity(1 << 20, file)) })
+        Ok(AtomicFile {
+            target: target.to_path_buf(),
+            temporary,
+            file: Some(BufWriter::with_capacity(1 << 20, file)),
+        })
     }
 
     /// The open file.
     pub fn file(&mut self) -> &mut BufWriter<File> {
-        self.file.as_mut().expect("an uncommitted AtomicFile has its file")
+        self.file
+            .as_mut()
+            .expect("an uncommitted AtomicFile has its file")
     }
 
     /// Flushes, syncs and renames the file over its target.
     pub fn commit(mut self) -> Result<()> {
-        let mut file = self.file.take().expect("an uncommitted AtomicFile has its file");
-        file.flush().with_context(|| format!("writing {}", self.target.display()))?;
-        let file = file.into_inner().map_err(|e| anyhow::anyhow!("writing {}: {}", self.target.display(), e.error()))?;
-        file.sync_all().with_context(|| format!("syncing {}", self.target.display()))?;
+        let mut file = self
+            .file
+            .take()
+            .expect("an uncommitted AtomicFile has its file");
+        file.flush()
+            .with_context(|| format!("writing {}", self.target.display()))?;
+        let file = file
+            .into_inner()
+            .map_err(|e| anyhow::anyhow!("writing {}: {}", self.target.display(), e.error()))?;
+        file.sync_all()
+            .with_context(|| format!("syncing {}", self.target.display()))?;
         drop(file);
         std::fs::rename(&self.temporary, &self.target)
             .with_context(|| format!("renaming into {}", self.target.display()))?;
@@ -234,8 +263,15 @@ impl AtomicFile {
 
     /// Splits off the open file, keeping the guard that renames or removes it.
     pub fn into_parts(mut self) -> (BufWriter<File>, PendingRename) {
-        let file = self.file.take().expect("an uncommitted AtomicFile has its file");
-        let pending = PendingRename { target: self.target.clone(), temporary: self.temporary.clone(), done: false };
+        let file = self
+            .file
+            .take()
+            .expect("an uncommitted AtomicFile has its file");
+        let pending = PendingRename {
+            target: self.target.clone(),
+            temporary: self.temporary.clone(),
+            done: false,
+        };
         (file, pending)
     }
 }
@@ -250,9 +286,13 @@ pub struct PendingRename {
 impl PendingRename {
     /// Flushes and syncs `file`, then renames it over the target.
     pub fn commit(mut self, mut file: BufWriter<File>) -> Result<()> {
-        file.flush().with_context(|| format!("writing {}", self.target.display()))?;
-        let file = file.into_inner().map_err(|e| anyhow::anyhow!("writing {}: {}", self.target.display(), e.error()))?;
-        file.sync_all().with_context(|| format!("syncing {}", self.target.display()))?;
+        file.flush()
+            .with_context(|| format!("writing {}", self.target.display()))?;
+        let file = file
+            .into_inner()
+            .map_err(|e| anyhow::anyhow!("writing {}: {}", self.target.display(), e.error()))?;
+        file.sync_all()
+            .with_context(|| format!("syncing {}", self.target.display()))?;
         drop(file);
         std::fs::rename(&self.temporary, &self.target)
             .with_context(|| format!("renaming into {}", self.target.display()))?;

@@ -1,0 +1,492 @@
+//! The active actuator's magnet-coil stacks (thesis section 5.1.1, configuration 1).
+//!
+//! # Geometry (CONVENTIONS.md; the thesis's figure 5.2a is missing)
+//! One stack is a short cylinder of outer radius `c` and height `e` with a bore of radius `d`
+//! (`d/c`); the radial room `a = c - d` holds a ring magnet from `d` to `d + b` (`b/a`), axially
+//! polarized, and a coil filling the rest, from `d + b` to `c`, both of height `e`.
+//! Configuration 2 replaces the gap-facing height `f` (`f/e`) of the magnet by iron and needs the
+//! finite-element model; it is refused here ([`StackError::IronNeedsFem`]).
+//!
+//! Two stacks face each other across the air gap `z` (between their facing surfaces): the bottom
+//! stack fills `-e <= z' <= 0`, the top stack `z <= z' <= z + e`. The top stack mirrors the
+//! bottom one: the magnets are opposed (bottom `+B_rem`, top `-B_rem`), so they repel, and each
+//! coil is wound so that a positive current magnetizes it like its own stack's magnet. The force
+//! from the bottom stack (M1, C1) on the top stack (M2, C2) is (eq 5.18 as corrected in
+//! ERRATA.md)
+//!
+//! ```text
+//! F = F(M1, M2) + F(M1, C2) + F(C1, M2) + F(C1, C2) = F0(z) + k1(z) I + k2(z) I²
+//! ```
+//!
+//! exactly quadratic in the current for these linear materials: `F0` is the magnet pair, `k1`
+//! the two magnet-coil pairs at unit current, `k2` the coil pair at unit current. The mirror
+//! symmetry makes the two magnet-coil pairs equal, so `k1` costs one pair (the tests check both
+//! against a direct sum of [`crate::force::coaxial_cylinders_force`] over every cylinder pair).
+//! Repulsion is positive, and positive current raises it.
+//!
+//! # Derived design figures
+//! - force variation `F(+Imax) - F(-Imax) = 2 k1 Imax`;
+//! - the equilibrium gap under a static load `W` at zero current, `F0(z_eq) = W`, searched on a
+//!   gap interval (default 0.1-50 mm) by a safeguarded Newton iteration on `ln F0` with the
+//!   analytic stiffness; "no equilibrium" when `F0` cannot carry `W` anywhere in the interval;
+//! - the magnetic-spring stiffness `-dF0/dz` there, from the analytic face-pair derivative
+//!   `dW/dd = (2/mu0) M(R1, R2, d)` (Maxwell's loop mutual inductance; see
+//!   [`crate::force::face_pair_derivative`]), and the natural frequency
+//!   `sqrt(stiffness / m) / (2 pi)` with the load's mass `m = W / g`;
+//! - turns from the coil window, AWG and copper fill factor, resistance, air-core
+//!   self-inductance and `L/R`, copper loss `2 R Imax²` of the two coils;
+//! - masses of the two stacks' magnets and copper, and the force variation per kilogram.
+//!
+//! # Defaults
+//! From the thesis: `B_rem = 1.3` T (N42), AWG 28, `Imax = 2` A, `c = 60` mm, `d/c = 1/12`,
+//! 600 N static load. Not given there, and chosen here: copper fill factor 0.6 (orthocyclic
+//! enamelled round wire typically reaches 0.55-0.65), copper conductivity 5.96e7 S/m, NdFeB
+//! density 7500 kg/m³, copper density 8960 kg/m³, standard gravity 9.80665 m/s².
+
+use crate::body::{Body, Coil, Magnet};
+use crate::force::{body_force, face_pair_derivative};
+use crate::quadrature::GaussLegendre;
+use crate::winding::{self, CoilWindow, TurnsSpec, Winding, WindingError};
+use crate::MU0;
+use thiserror::Error;
+
+/// A stack geometry that cannot be evaluated.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum StackError {
+    /// A ratio outside `(0, 1)`.
+    #[error("{name} = {value} must be in (0, 1)")]
+    BadRatio {
+        /// `b/a` or `d/c`.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// A length or material value that must be positive.
+    #[error("{name} = {value} must be positive and finite")]
+    NotPositive {
+        /// What it is.
+        name: &'static str,
+        /// The value given.
+        value: f64,
+    },
+    /// Configuration 2 (iron in the magnet, `f/e > 0`).
+    #[error(
+        "f/e = {0}: configuration 2 (iron replacing part of the magnet) needs the finite-element \
+         model; the analytic stack model supports f/e = 0 only"
+    )]
+    IronNeedsFem(f64),
+    /// A bad equilibrium search interval.
+    #[error("the equilibrium search interval {low}..{high} m must be positive and increasing")]
+    BadSearch {
+        /// Lower end (m).
+        low: f64,
+        /// Upper end (m).
+        high: f64,
+    },
+    /// The coil window cannot be wound.
+    #[error("coil: {0}")]
+    Winding(#[from] WindingError),
+}
+
+/// One stack's geometry (SI).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StackGeometry {
+    /// Outer radius `c` (m).
+    pub outer_radius: f64,
+    /// Bore ratio `d/c`, in (0, 1).
+    pub bore_ratio: f64,
+    /// Magnet share of the radial room `b/a`, in (0, 1).
+    pub magnet_ratio: f64,
+    /// Stack height `e` (m).
+    pub height: f64,
+    /// Iron share of the magnet height `f/e` (configuration 2; must be 0 here).
+    pub iron_ratio: f64,
+}
+
+impl Default for StackGeometry {
+    /// The thesis's configuration-1 optimum: `b/a = 0.6`, `d/c = 1/12`, `e = 25` mm, `c = 60` mm.
+    fn default() -> Self {
+        StackGeometry {
+            outer_radius: 0.06,
+            bore_ratio: 1.0 / 12.0,
+            magnet_ratio: 0.6,
+            height: 0.025,
+            iron_ratio: 0.0,
+        }
+    }
+}
+
+impl StackGeometry {
+    /// Bore radius `d`.
+    pub fn bore_radius(&self) -> f64 {
+        self.bore_ratio * self.outer_radius
+    }
+
+    /// Magnet outer radius `d + b` (the coil's inner radius).
+    pub fn magnet_outer_radius(&self) -> f64 {
+        let d = self.bore_radius();
+        d + self.magnet_ratio * (self.outer_radius - d)
+    }
+
+    /// Checks the ratios and sizes.
+    pub fn validate(&self) -> Result<(), StackError> {
+        for (name, value) in [("b/a", self.magnet_ratio), ("d/c", self.bore_ratio)] {
+            if !(value > 0.0 && value < 1.0) {
+                return Err(StackError::BadRatio { name, value });
+            }
+        }
+        for (name, value) in [
+            ("outer radius c", self.outer_radius),
+            ("height e", self.height),
+        ] {
+            if !(value > 0.0 && value.is_finite()) {
+                return Err(StackError::NotPositive { name, value });
+            }
+        }
+        if self.iron_ratio != 0.0 {
+            return Err(StackError::IronNeedsFem(self.iron_ratio));
+        }
+        Ok(())
+    }
+}
+
+/// Materials, winding and operating assumptions.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StackMaterials {
+    /// Magnet remanence `B_rem` (T).
+    pub remanence: f64,
+    /// Wire gauge (AWG).
+    pub awg: f64,
+    /// Copper fill factor of the coil window.
+    pub fill_factor: f64,
+    /// Wire conductivity (S/m).
+    pub conductivity: f64,
+    /// Maximum coil current (A).
+    pub max_current: f64,
+    /// Magnet density (kg/m³).
+    pub magnet_density: f64,
+    /// Copper density (kg/m³).
+    pub copper_density: f64,
+    /// Static load carried at zero current (N).
+    pub static_load: f64,
+    /// Gap interval searched for the equilibrium (m).
+    pub search: (f64, f64),
+    /// Gravitational acceleration, to turn the load into a mass (m/s²).
+    pub gravity: f64,
+}
+
+impl Default for StackMaterials {
+    fn default() -> Self {
+        StackMaterials {
+            remanence: 1.3,
+            awg: 28.0,
+            fill_factor: 0.6,
+            conductivity: winding::COPPER_CONDUCTIVITY,
+            max_current: 2.0,
+            magnet_density: 7500.0,
+            copper_density: winding::COPPER_DENSITY,
+            static_load: 600.0,
+            search: (1e-4, 5e-2),
+            gravity: 9.80665,
+        }
+    }
+}
+
+impl StackMaterials {
+    /// Checks that every value is usable.
+    pub fn validate(&self) -> Result<(), StackError> {
+        for (name, value) in [
+            ("remanence", self.remanence),
+            ("max current", self.max_current),
+            ("magnet density", self.magnet_density),
+            ("copper density", self.copper_density),
+            ("static load", self.static_load),
+            ("gravity", self.gravity),
+        ] {
+            if !(value > 0.0 && value.is_finite()) {
+                return Err(StackError::NotPositive { name, value });
+            }
+        }
+        let (low, high) = self.search;
+        if !(low > 0.0 && high > low && high.is_finite()) {
+            return Err(StackError::BadSearch { low, high });
+        }
+        winding::awg_diameter(self.awg)?;
+        Ok(())
+    }
+}
+
+/// `F(z, I) = f0 + k1 I + k2 I²` at one gap.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForceCoefficients {
+    /// Zero-current force (N).
+    pub f0: f64,
+    /// Linear current coefficient (N/A).
+    pub k1: f64,
+    /// Quadratic current coefficient (N/A²).
+    pub k2: f64,
+}
+
+impl ForceCoefficients {
+    /// The force at current `i` (A).
+    pub fn at(&self, i: f64) -> f64 {
+        self.f0 + (self.k1 + self.k2 * i) * i
+    }
+}
+
+/// The magnetic spring at its equilibrium under the static load.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Equilibrium {
+    /// Gap where `F0 = W` (m).
+    pub gap: f64,
+    /// `-dF0/dz` there (N/m).
+    pub stiffness: f64,
+    /// `sqrt(stiffness g / W) / (2 pi)` (Hz).
+    pub natural_frequency: f64,
+}
+
+/// Every design figure of one stack design at one gap and current.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StackReport {
+    /// The force coefficients at the design gap.
+    pub coefficients: ForceCoefficients,
+    /// The force at the requested current (N).
+    pub force: f64,
+    /// `F(+Imax) - F(-Imax)` (N).
+    pub force_variation: f64,
+    /// The equilibrium under the static load, if the spring can carry it in the search range.
+    pub equilibrium: Option<Equilibrium>,
+    /// Turns of one coil.
+    pub turns: f64,
+    /// Resistance of one coil (ohm).
+    pub coil_resistance: f64,
+    /// Air-core self-inductance of one coil (H).
+    pub coil_inductance: f64,
+    /// `L/R` (s).
+    pub time_constant: f64,
+    /// Copper loss of both coils at `Imax` (W).
+    pub copper_loss: f64,
+    /// Magnet mass of both stacks (kg).
+    pub magnet_mass: f64,
+    /// Copper mass of both stacks (kg).
+    pub copper_mass: f64,
+    /// Total active mass of both stacks (kg).
+    pub mass: f64,
+    /// Force variation per kilogram of active mass (N/kg).
+    pub force_variation_per_kg: f64,
+}
+
+/// A validated pair of mirrored stacks, ready to evaluate at any gap.
+#[derive(Clone, Copy, Debug)]
+pub struct StackPair<'a> {
+    geometry: StackGeometry,
+    materials: StackMaterials,
+    winding: Winding,
+    rule: &'a GaussLegendre,
+}
+
+impl<'a> StackPair<'a> {
+    /// Validates the design; `rule` is the coils' radial quadrature.
+    pub fn new(
+        geometry: StackGeometry,
+        materials: StackMaterials,
+        rule: &'a GaussLegendre,
+    ) -> Result<Self, StackError> {
+        geometry.validate()?;
+        materials.validate()?;
+        let window = CoilWindow::new(
+            geometry.magnet_outer_radius(),
+            geometry.outer_radius,
+            geometry.height,
+        )?;
+        let wire = winding::awg_diameter(materials.awg)?;
+        let winding = Winding::new(
+            window,
+            wire,
+            TurnsSpec::FromFill(materials.fill_factor),
+            materials.conductivity,
+        )?;
+        Ok(StackPair {
+            geometry,
+            materials,
+            winding,
+            rule,
+        })
+    }
+
+    /// The coil winding (the same in both stacks).
+    pub fn winding(&self) -> &Winding {
+        &self.winding
+    }
+
+    /// The bodies of both stacks at `gap` with coil current `current`:
+    /// `[M1, C1, M2, C2]`.
+    pub fn bodies(&self, gap: f64, current: f64) -> [Body; 4] {
+        let g = &self.geometry;
+        let (d, rm, c, e) = (
+            g.bore_radius(),
+            g.magnet_outer_radius(),
+            g.outer_radius,
+            g.height,
+        );
+        let j = self.materials.remanence;
+        let n = self.winding.turns;
+        let bottom = -0.5 * e;
+        let top = gap + 0.5 * e;
+        let magnet = |z, polarization| {
+            Body::Magnet(Magnet {
+                r_inner: d,
+                r_outer: rm,
+                height: e,
+                z_center: z,
+                polarization,
+            })
+        };
+        let coil = |z, i| {
+            Body::Coil(Coil {
+                r_inner: rm,
+                r_outer: c,
+                height: e,
+                z_center: z,
+                turns: n,
+                current: i,
+            })
+        };
+        [
+            magnet(bottom, j),
+            coil(bottom, current),
+            magnet(top, -j),
+            coil(top, -current),
+        ]
+    }
+
+    /// `F0`, `k1`, `k2` at `gap` (m).
+    pub fn coefficients(&self, gap: f64) -> ForceCoefficients {
+        let [m1, c1, m2, c2] = self.bodies(gap, 1.0);
+        let f0 = body_force(&m1, &m2, self.rule);
+        // F(M1, C2) = F(C1, M2) by the mirror symmetry of the pair.
+        let k1 = 2.0 * body_force(&m1, &c2, self.rule);
+        let k2 = body_force(&c1, &c2, self.rule);
+        ForceCoefficients { f0, k1, k2 }
+    }
+
+    /// The zero-current force `F0` (N) and its gap derivative `dF0/dz` (N/m) at `gap`.
+    pub fn magnet_force_and_slope(&self, gap: f64) -> (f64, f64) {
+        let [m1, _, m2, _] = self.bodies(gap, 0.0);
+        let f0 = body_force(&m1, &m2, self.rule);
+        (f0, magnet_pair_slope(&m1, &m2))
+    }
+
+    /// The gap where the zero-current force carries `load`, searched in `search`.
+    ///
+    /// `F0` falls monotonically with the gap for opposed magnets, so a bracket is kept and
+    /// Newton steps on `ln F0` (nearly linear in the gap) fall back to bisection whenever they
+    /// leave it. Converges to `1e-12` of the gap in a few iterations.
+    pub fn equilibrium_gap(&self, load: f64, search: (f64, f64)) -> Option<f64> {
+        let (mut low, mut high) = search;
+        let (f_low, _) = self.magnet_force_and_slope(low);
+        if f_low < load {
+            return None;
+        }
+        let (f_high, _) = self.magnet_force_and_slope(high);
+        if f_high > load {
+            return None;
+        }
+        let target = load.ln();
+        let mut z = 0.5 * (low + high);
+        for _ in 0..100 {
+            let (f, slope) = self.magnet_force_and_slope(z);
+            if f > load {
+                low = z;
+            } else {
+                high = z;
+            }
+            // d ln F / dz = slope / f
+            let newton = z - (f.ln() - target) * f / slope;
+            let next = if newton > low && newton < high && newton.is_finite() {
+                newton
+            } else {
+                0.5 * (low + high)
+            };
+            if (next - z).abs() <= 1e-12 * z || high - low <= 1e-15 * high {
+                return Some(next);
+            }
+            z = next;
+        }
+        Some(z)
+    }
+
+    /// Every design figure at `gap` (m) and `current` (A).
+    pub fn report(&self, gap: f64, current: f64) -> StackReport {
+        let coefficients = self.coefficients(gap);
+        let materials = &self.materials;
+        let imax = materials.max_current;
+        let force_variation = coefficients.at(imax) - coefficients.at(-imax);
+        let equilibrium = self
+            .equilibrium_gap(materials.static_load, materials.search)
+            .map(|z| {
+                let (_, slope) = self.magnet_force_and_slope(z);
+                let stiffness = -slope;
+                let mass = materials.static_load / materials.gravity;
+                let natural_frequency = (stiffness / mass).max(0.0).sqrt() / core::f64::consts::TAU;
+                Equilibrium {
+                    gap: z,
+                    stiffness,
+                    natural_frequency,
+                }
+            });
+        let g = &self.geometry;
+        let w = &self.winding;
+        let resistance = w.resistance();
+        let inductance = crate::force::coil_self_inductance(
+            w.window.inner_radius,
+            w.window.outer_radius,
+            w.window.length,
+            w.turns,
+            self.rule,
+        );
+        let magnet_volume = core::f64::consts::PI
+            * (g.magnet_outer_radius().powi(2) - g.bore_radius().powi(2))
+            * g.height;
+        let magnet_mass = 2.0 * materials.magnet_density * magnet_volume;
+        let copper_mass = 2.0 * w.copper_mass(materials.copper_density);
+        let mass = magnet_mass + copper_mass;
+        StackReport {
+            coefficients,
+            force: coefficients.at(current),
+            force_variation,
+            equilibrium,
+            turns: w.turns,
+            coil_resistance: resistance,
+            coil_inductance: inductance,
+            time_constant: inductance / resistance,
+            copper_loss: 2.0 * resistance * imax * imax,
+            magnet_mass,
+            copper_mass,
+            mass,
+            force_variation_per_kg: force_variation / mass,
+        }
+    }
+}
+
+/// `dF/dz` (N/m) of the force on magnet `upper` from magnet `lower` as `upper` moves up, from
+/// the analytic face-pair derivative: `dF/dz = -(J1 J2/(2 mu0)) Σ s1 s2 W'(R1, R2, d)`.
+fn magnet_pair_slope(lower: &Body, upper: &Body) -> f64 {
+    let (Body::Magnet(a), Body::Magnet(b)) = (lower, upper) else {
+        return f64::NAN;
+    };
+    let dz = b.z_center - a.z_center;
+    let half_sum = 0.5 * (a.height + b.height);
+    let half_diff = 0.5 * (b.height - a.height);
+    let mut total = 0.0;
+    for (ra, sa) in [(a.r_outer, 1.0), (a.r_inner, -1.0)] {
+        for (rb, sb) in [(b.r_outer, 1.0), (b.r_inner, -1.0)] {
+            let same = face_pair_derivative(ra, rb, dz + half_diff)
+                + face_pair_derivative(ra, rb, dz - half_diff);
+            let opposite = face_pair_derivative(ra, rb, dz + half_sum)
+                + face_pair_derivative(ra, rb, dz - half_sum);
+            total += sa * sb * (same - opposite);
+        }
+    }
+    -a.polarization * b.polarization * total / (2.0 * MU0)
+}
