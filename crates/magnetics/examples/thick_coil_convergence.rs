@@ -19,7 +19,7 @@ fn main() {
         r_inner: 0.035,
         r_outer: 0.06,
         height: 0.025,
-        z_center: 0.045,
+        z_center: 0.029,
         turns: 300.0,
         current: 1.0,
     });
@@ -27,14 +27,14 @@ fn main() {
         r_inner: 0.005,
         r_outer: 0.035,
         height: 0.025,
-        z_center: 0.045,
+        z_center: 0.029,
         polarization: -1.3,
     });
     let c3 = Body::Coil(Coil {
         r_inner: 0.02,
         r_outer: 0.05,
         height: 0.025,
-        z_center: 0.045,
+        z_center: 0.029,
         turns: 300.0,
         current: 1.0,
     });

@@ -252,6 +252,79 @@ fn landen<const N: usize>(kc: f64, lanes: &mut [Lane; N]) -> (f64, f64) {
     (em, g - k)
 }
 
+/// Two integrals for each of `W` moduli at once: lanes `a[i]` and `b[i]` share modulus `kc[i]`
+/// (`0 < kc[i] <= 1`, both already past their first step).
+///
+/// The moduli run in lockstep, struct-of-arrays, until the slowest has converged, so the
+/// compiler vectorizes across them; a converged modulus takes the extra steps harmlessly (its
+/// means stay equal and the finish sees `δ = 0`).
+#[inline(always)]
+pub(crate) fn cel_pairs_wide<const W: usize>(
+    kc: [f64; W],
+    a: [Lane; W],
+    b: [Lane; W],
+) -> ([f64; W], [f64; W]) {
+    let mut k = kc;
+    let mut g = [1.0; W];
+    let mut em = [0.0; W];
+    let mut kk = kc;
+    for i in 0..W {
+        em[i] = 1.0 + kc[i];
+    }
+    let (mut pa, mut ca, mut sa) = ([0.0; W], [0.0; W], [0.0; W]);
+    let (mut pb, mut cb, mut sb) = ([0.0; W], [0.0; W], [0.0; W]);
+    for i in 0..W {
+        (pa[i], ca[i], sa[i]) = (a[i].pp, a[i].cc, a[i].ss);
+        (pb[i], cb[i], sb[i]) = (b[i].pp, b[i].cc, b[i].ss);
+    }
+    for _ in 0..MAX_STEPS {
+        let mut pending = false;
+        for i in 0..W {
+            let gap = g[i] - k[i];
+            pending |= gap * gap > DELTA_MAX * em[i] * em[i];
+        }
+        if !pending {
+            break;
+        }
+        for i in 0..W {
+            k[i] = 2.0 * kk[i].sqrt();
+            kk[i] = k[i] * em[i];
+            let ra = 1.0 / pa[i];
+            let fa = ca[i];
+            ca[i] += sa[i] * ra;
+            let ga = kk[i] * ra;
+            sa[i] = 2.0 * (sa[i] + fa * ga);
+            pa[i] += ga;
+            let rb = 1.0 / pb[i];
+            let fb = cb[i];
+            cb[i] += sb[i] * rb;
+            let gb = kk[i] * rb;
+            sb[i] = 2.0 * (sb[i] + fb * gb);
+            pb[i] += gb;
+            g[i] = em[i];
+            em[i] += k[i];
+        }
+    }
+    let mut out_a = [0.0; W];
+    let mut out_b = [0.0; W];
+    for i in 0..W {
+        let gk = g[i] - k[i];
+        out_a[i] = Lane {
+            pp: pa[i],
+            cc: ca[i],
+            ss: sa[i],
+        }
+        .finish(em[i], gk);
+        out_b[i] = Lane {
+            pp: pb[i],
+            cc: cb[i],
+            ss: sb[i],
+        }
+        .finish(em[i], gk);
+    }
+    (out_a, out_b)
+}
+
 /// The iteration for `0 < kc <= 1` and finite nonzero `p`.
 #[inline(always)]
 fn cel_core(kc: f64, p: f64, c: f64, s: f64) -> f64 {

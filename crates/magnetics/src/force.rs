@@ -57,7 +57,7 @@
 //! faster than each face term).
 
 use crate::body::{check_disjoint, Body, Radial};
-use crate::elliptic::{cel_lanes, cel_pair_positive, Lane};
+use crate::elliptic::{cel_lanes, cel_pair_positive, cel_pairs_wide, Lane};
 use crate::quadrature::GaussLegendre;
 use crate::{GeometryError, MU0};
 
@@ -124,11 +124,61 @@ fn unit_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64) -> f64 {
     if dz.abs() > FAR_FORCE_FACTOR * reach {
         return far_cylinders_force(r1, h1, r2, h2, dz, reach);
     }
+    near_cylinders_force(r1, h1, r2, h2, dz)
+}
+
+/// The signed face-pair sum for unit polarizations, without the far-field switch (bodies make
+/// that decision once for all their sub-cylinders).
+#[inline(always)]
+fn near_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64) -> f64 {
     let half_sum = 0.5 * (h1 + h2);
     let half_diff = 0.5 * (h2 - h1);
-    let same = face_pair(r1, r2, dz + half_diff) + face_pair(r1, r2, dz - half_diff);
-    let opposite = face_pair(r1, r2, dz + half_sum) + face_pair(r1, r2, dz - half_sum);
-    -(same - opposite) / (2.0 * MU0)
+    let w = face_pairs4(
+        r1,
+        r2,
+        [dz + half_diff, dz - half_diff, dz + half_sum, dz - half_sum],
+    );
+    -((w[0] + w[1]) - (w[2] + w[3])) / (2.0 * MU0)
+}
+
+/// [`face_pair`] at four separations of one radius pair, the four moduli iterated together.
+#[inline(always)]
+fn face_pairs4(r1: f64, r2: f64, d: [f64; 4]) -> [f64; 4] {
+    if r1 == 0.0 || r2 == 0.0 {
+        return [0.0; 4];
+    }
+    let sum = r1 + r2;
+    let diff = r1 - r2;
+    let diff_sq = diff * diff;
+    let sum_sq = sum * sum;
+    let mut kc = [1.0; 4];
+    let mut prefactor = [0.0; 4];
+    let mut lane_a = [Lane::stepped(1.0, 0.0, 0.0); 4];
+    let mut lane_b = [Lane::stepped(1.0, 0.0, 0.0); 4];
+    // Separations of exactly zero give W = 0; they are parked on a harmless modulus.
+    for i in 0..4 {
+        let d_sq = d[i] * d[i];
+        let d3_sq = sum_sq + d_sq;
+        let d3 = d3_sq.sqrt();
+        let near = (diff_sq + d_sq).sqrt();
+        let k = if d[i] == 0.0 { 1.0 } else { near / d3 };
+        kc[i] = k;
+        prefactor[i] = 4.0 * r1 * r2 * d[i] / d3;
+        lane_a[i] = Lane::positive(k, 1.0, 0.0, 1.0);
+        // Equal radii: p = ∞ and the second integral vanishes; the lane is parked.
+        let sqrt_p = if diff == 0.0 {
+            1.0
+        } else {
+            sum * k / diff.abs()
+        };
+        lane_b[i] = Lane::positive(k, sqrt_p, if diff == 0.0 { 0.0 } else { 1.0 }, 0.0);
+    }
+    let (a, b) = cel_pairs_wide(kc, lane_a, lane_b);
+    let mut out = [0.0; 4];
+    for i in 0..4 {
+        out[i] = prefactor[i] * (a[i] - b[i]);
+    }
+    out
 }
 
 #[cold]
@@ -171,7 +221,7 @@ fn ordered_force(first: &Body, second: &Body, rule: &GaussLegendre) -> f64 {
     if dz.abs() > FAR_FORCE_FACTOR * reach {
         return crate::moments::far_force(first, second, dz);
     }
-    let f = |r1: f64, r2: f64| unit_cylinders_force(r1, h1, r2, h2, dz);
+    let f = |r1: f64, r2: f64| near_cylinders_force(r1, h1, r2, h2, dz);
     match (first.radial(), second.radial()) {
         (
             Radial::Cylinders {
@@ -231,6 +281,12 @@ fn ordered_force(first: &Body, second: &Body, rule: &GaussLegendre) -> f64 {
                 density: d2,
             },
         ) => {
+            if a1 == a2 && b1 == b2 {
+                // The sheet-pair force is symmetric in the two radii: the square is twice the
+                // triangle below its kinked diagonal.
+                let triangle = rule.integrate(a1, b1, |ra| rule.integrate(a1, ra, |rb| f(ra, rb)));
+                return 2.0 * d1 * d2 * triangle;
+            }
             let outer = |ra: f64| split_integral(rule, a2, b2, &[ra], |rb| f(ra, rb));
             d1 * d2 * split_integral(rule, a1, b1, &[a2, b2], outer)
         }

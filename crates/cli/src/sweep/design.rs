@@ -76,6 +76,8 @@ pub struct Design {
     len: u64,
     /// For the factorial design, the stride of each input's digit.
     strides: Vec<u64>,
+    /// For the factorial design, every spec's values, computed once.
+    grid: Vec<Vec<f64>>,
     /// For sampled designs, the indices of the swept inputs (the sampled dimensions).
     swept: Vec<usize>,
     sobol_directions: Vec<Vec<u64>>,
@@ -159,12 +161,20 @@ impl Design {
                 *samples
             }
         };
+        let grid = match kind {
+            DesignKind::Factorial => specs
+                .iter()
+                .map(|s| (0..s.count()).map(|i| s.value(i)).collect())
+                .collect(),
+            DesignKind::Sampled { .. } => specs.iter().map(|s| vec![s.value(0)]).collect(),
+        };
         Ok(Design {
             specs,
             kinds,
             kind,
             len,
             strides,
+            grid,
             swept,
             sobol_directions,
         })

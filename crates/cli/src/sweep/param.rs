@@ -167,16 +167,21 @@ impl ParamSpec {
         self.count() > 1
     }
 
-    /// The `i`-th value, `i < count()`. Ends are exact: `lin:A:B:N` gives exactly `A` and `B`.
+    /// The `i`-th value, `i < count()`. Ends are exact (`lin:A:B:N` gives exactly `A` and `B`),
+    /// and grid values are snapped to 15 significant digits, so `lin:0.05:0.9:18` holds `0.4`
+    /// rather than `0.39999999999999997`: a table can then be filtered on the values its user
+    /// typed.
     pub fn value(&self, i: usize) -> f64 {
         match self {
             ParamSpec::Constant(v) => *v,
-            ParamSpec::Linear { start, end, count } => interpolate(*start, *end, i, *count),
+            ParamSpec::Linear { start, end, count } => snap(interpolate(*start, *end, i, *count)),
             ParamSpec::Log { start, end, count } => {
                 if i + 1 == *count {
                     *end
+                } else if i == 0 {
+                    *start
                 } else {
-                    interpolate(start.ln(), end.ln(), i, *count).exp()
+                    snap(interpolate(start.ln(), end.ln(), i, *count).exp())
                 }
             }
             ParamSpec::List(values) => values[i],
@@ -231,6 +236,15 @@ impl ParamSpec {
             }
         }
     }
+}
+
+/// The double nearest to `x` rounded to 15 significant digits (the digits a double always
+/// holds), removing interpolation noise in the last bits.
+fn snap(x: f64) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    format!("{x:.14e}").parse().unwrap_or(x)
 }
 
 /// `start + (end - start) i / (count - 1)`, exact at both ends.
