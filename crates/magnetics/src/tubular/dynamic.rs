@@ -79,6 +79,7 @@ impl DynamicOptions {
 #[derive(Debug, Clone, Default)]
 pub struct Workspace {
     table: Vec<f64>,
+    cosine: Vec<f64>,
     force: Vec<f64>,
     states: Vec<f64>,
 }
@@ -152,6 +153,10 @@ fn prepare<'a>(
     let mut grads = [0.0; MAX_COILS];
     let mut k = [0.0; MAX_CHANNELS];
     let dtheta = core::f64::consts::TAU / steps as f64;
+    workspace.cosine.clear();
+    workspace
+        .cosine
+        .extend((0..steps).map(|n| (n as f64 * dtheta).cos()));
     for j in 0..=half {
         let theta = (j as f64 - quarter as f64) * dtheta;
         let x = machine.armature_offset + amplitude * theta.sin();
@@ -210,7 +215,6 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
             -(-(z * steps as f64)).exp_m1()
         };
     }
-    let dtheta = core::f64::consts::TAU / steps as f64;
     let v_max = p.amplitude * p.omega;
     let table = &ws.table;
 
@@ -223,7 +227,7 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
     }
     for n in 0..steps {
         let row = table_row((n + 1) % steps, steps);
-        let vel = -v_max * (((n + 1) % steps) as f64 * dtheta).cos();
+        let vel = -v_max * ws.cosine[(n + 1) % steps];
         let k_row = &table[row * m..row * m + m];
         for c in 0..m {
             let u = k_row[c] * vel;
@@ -246,15 +250,24 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
     for n in 0..total_steps {
         let idx = n % steps;
         let row = table_row(idx, steps);
-        let cos = (idx as f64 * dtheta).cos();
+        let cos = ws.cosine[idx];
         let vel = v_max * cos;
         let k_row = &table[row * m..row * m + m];
+        let next = (idx + 1) % steps;
+        let row1 = table_row(next, steps);
+        let vel1 = -v_max * ws.cosine[next];
+        let k1 = &table[row1 * m..row1 * m + m];
+        if n < steps {
+            ws.states[n * m..(n + 1) * m].copy_from_slice(&current[..m]);
+        }
+        // Sample at step n, then step to n + 1, in one pass over the channels.
         let (mut force, mut p_load, mut p_cu) = (0.0, 0.0, 0.0);
         for c in 0..m {
             let i = current[c];
             force += i * k_row[c];
             p_load += r_load[c] * i * i;
             p_cu += r_wind[c] * i * i;
+            current[c] = a[c] * i + c1[c] * (k1[c] * vel1) - c0[c] * (k_row[c] * vel);
         }
         sum_fv += force * vel;
         sum_load += p_load;
@@ -262,19 +275,8 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
         sum_cu += p_cu;
         if n < steps {
             ws.force[n] = force;
-            ws.states[n * m..(n + 1) * m].copy_from_slice(&current[..m]);
         }
         f_max = f_max.max(force.abs());
-        // Step to n + 1.
-        let next = (idx + 1) % steps;
-        let row1 = table_row(next, steps);
-        let vel1 = -v_max * (next as f64 * dtheta).cos();
-        let k1 = &table[row1 * m..row1 * m + m];
-        for c in 0..m {
-            let u0 = -k_row[c] * vel;
-            let u1 = k1[c] * vel1;
-            current[c] = a[c] * current[c] + c1[c] * u1 + c0[c] * u0;
-        }
     }
     let count = total_steps as f64;
     // Refine every local maximum of |F| within PEAK_CANDIDATE_BAND of the largest sample: the
