@@ -1,82 +1,220 @@
-//! Print the thesis prototype's lumped and dynamic figures (the numbers quoted in the damper
-//! README): `cargo run --release -p hevis-magnetics --example tubular_prototype`.
+//! Print the thesis prototype's figures quoted in `notes/damper-README.md`:
+//! `cargo run --release -p hevis-magnetics --example tubular_prototype`.
 
-use hevis_magnetics::tubular::{
-    evaluate, AtanBh, Connection, DynamicOptions, Excitation, FluxProfile, IronModel, Model,
-    TubularDamper,
+use hevis_magnetics::tubular::electrical::{
+    choose_load, damping_ratio_vs_frequency, damping_ratio_vs_scale,
 };
+use hevis_magnetics::tubular::*;
+use hevis_magnetics::winding::{alpha_time_constant, COPPER_DENSITY};
 
-fn show(label: &str, design: &TubularDamper, excitation: &Excitation, model: Model) {
-    match evaluate(design, excitation, model) {
-        Ok(e) => println!(
-            "{label:<48} Bm {:.4} T  tube {:.3} T  N {:.0}  R {:.3} ohm  L {:.3} mH  kv {:.2}  \
-             c_short {:.1}  Fmax {:.1} N  c_peak {:.1}  c_eq {:.1}  P {:.2} W  thesis {:.0}",
-            e.bm_t,
-            e.tube_flux_density_t,
-            e.turns,
-            e.coil_resistance_ohm,
-            e.coil_inductance_h * 1e3,
-            e.kv_v_s_per_m,
-            e.damping_short_n_s_per_m,
-            e.force_max_n,
-            e.damping_peak_n_s_per_m,
-            e.damping_energy_n_s_per_m,
-            e.power_mean_w,
-            e.damping_short_thesis_n_s_per_m
-        ),
-        Err(err) => println!("{label}: {err}"),
+const DYNAMIC: Model = Model::Dynamic(DynamicOptions {
+    steps_per_cycle: 1024,
+    cycles: 1,
+});
+
+fn smoothed(d: &TubularDamper) -> TubularDamper {
+    let gap = d.tube_inner_radius - d.magnet_radius;
+    TubularDamper {
+        flux_profile: FluxProfile::Smoothed { half_width: gap },
+        ..d.clone()
+    }
+}
+
+fn saturating(d: &TubularDamper) -> TubularDamper {
+    TubularDamper {
+        iron: IronModel::Atan(AtanBh::default()),
+        ..d.clone()
     }
 }
 
 fn main() {
-    let dynamic = Model::Dynamic(DynamicOptions::default());
     let designed = TubularDamper::default();
     let built = TubularDamper::built_prototype();
-    let saturating = |d: &TubularDamper| TubularDamper {
-        iron: IronModel::Atan(AtanBh::default()),
-        ..d.clone()
-    };
-    let smoothed = |d: &TubularDamper| TubularDamper {
-        flux_profile: FluxProfile::Smoothed {
-            half_width: 24.27e-3 - 19.05e-3,
-        },
-        ..d.clone()
-    };
+    for (name, d) in [
+        ("designed (275 turns, 5.96e7 S/m)", &designed),
+        ("built (245, 5.3e7)", &built),
+    ] {
+        let m = d.build().unwrap();
+        let w = m.winding;
+        println!(
+            "{name}: N {}, fill {:.3}, wire {:.2} m, R {:.4} ohm, copper {:.1} g, \
+             L long-solenoid {:.2} mH, Wheeler {:.2} mH, alpha(0.00321 s) R {:.2} mH, \
+             alpha = L/R {:.5} s, eq 2.50 fixed solid copper {:.5} s",
+            w.turns,
+            w.fill_factor(),
+            w.wire_length(),
+            m.coil_resistance,
+            w.copper_mass(COPPER_DENSITY) * 1e3,
+            w.long_solenoid_inductance() * 1e3,
+            w.wheeler_inductance() * 1e3,
+            0.00321 * m.coil_resistance * 1e3,
+            w.alpha(),
+            alpha_time_constant(
+                w.conductivity,
+                w.window.inner_radius,
+                w.window.outer_radius,
+                1.0
+            ),
+        );
+    }
+    println!("\n== circuit (prototype geometry)");
+    for (label, d) in [
+        ("linear mu 1000", designed.clone()),
+        ("atan mu_i 1000 J_s 2.1", saturating(&designed)),
+        (
+            "linear, fringing 0.5",
+            TubularDamper {
+                fringing: 0.5,
+                ..designed.clone()
+            },
+        ),
+        (
+            "atan, fringing 0.5",
+            TubularDamper {
+                fringing: 0.5,
+                ..saturating(&designed)
+            },
+        ),
+    ] {
+        let c = d.circuit().unwrap();
+        println!(
+            "{label:<26} B_m {:.4} T, H_m {:.0} A/m, phi {:.4e} Wb, phi/tau {:.5} Wb/m, tube {:.3} T, \
+             pole(r_w) {:.3} T, gap(r_w) {:.3} T, coil {:.3}..{:.3} T, kv(eq 2.14, 275 turns) {:.2} V s/m",
+            c.magnet_flux_density,
+            c.magnet_field_strength,
+            c.flux,
+            c.flux_per_pitch,
+            c.tube_flux_density,
+            c.pole_flux_density_max,
+            c.gap_flux_density_max,
+            c.coil_flux_density_outer,
+            c.coil_flux_density_inner,
+            275.0 * 2.0 * c.flux / (d.pitch / (1.0 + d.magnet_to_pole_ratio)),
+        );
+    }
+
+    println!("\n== short-circuit F_max / v_max (N s/m), standard connection");
     let fig38 = Excitation::default();
-    let design_point = Excitation {
+    let fem = Excitation {
         frequency: 15.0,
         amplitude: 12.7e-3,
         ..fig38
     };
-    for (name, ex) in [("10 Hz 3.82 mm", fig38), ("15 Hz 12.7 mm", design_point)] {
-        println!("== {name}");
-        for (label, d) in [
-            ("designed, linear, square", designed.clone()),
-            ("designed, atan, square", saturating(&designed)),
-            ("designed, linear, smoothed", smoothed(&designed)),
-            ("designed, atan, smoothed", smoothed(&saturating(&designed))),
-            ("built, linear, square", built.clone()),
-            ("built, atan, square", saturating(&built)),
-            ("built, linear, smoothed", smoothed(&built)),
-            ("built, atan, smoothed", smoothed(&saturating(&built))),
+    for (point, ex, d) in [
+        ("built, 10 Hz 3.82 mm (measured ~200)", fig38, &built),
+        ("designed, 15 Hz 12.7 mm (FEM 238, 284.5 N)", fem, &designed),
+    ] {
+        println!("-- {point}");
+        for (label, dd) in [
+            ("linear, square", d.clone()),
+            ("linear, smoothed", smoothed(d)),
+            ("atan, square", saturating(d)),
+            ("atan, smoothed", smoothed(&saturating(d))),
+            (
+                "linear, square, fringing 0.5",
+                TubularDamper {
+                    fringing: 0.5,
+                    ..d.clone()
+                },
+            ),
         ] {
-            show(&format!("{label} lumped"), &d, &ex, Model::Lumped);
-            show(&format!("{label} dynamic"), &d, &ex, dynamic);
+            let l = evaluate(&dd, &ex, Model::Lumped).unwrap();
+            let y = evaluate(&dd, &ex, DYNAMIC).unwrap();
+            println!(
+                "   {label:<30} dynamic {:.1} (F_max {:.1} N, c_eq {:.1}), small-stroke {:.1}, \
+                 thesis pairs recipe {:.1}",
+                y.damping_peak_n_s_per_m,
+                y.force_max_n,
+                y.damping_energy_n_s_per_m,
+                l.damping_peak_n_s_per_m,
+                l.damping_short_thesis_n_s_per_m
+            );
+        }
+        for offset in [-4.0e-3, -2.0e-3, 2.0e-3, 4.0e-3] {
+            let dd = TubularDamper {
+                armature_offset: offset,
+                ..d.clone()
+            };
+            let y = evaluate(&dd, &ex, DYNAMIC).unwrap();
+            println!(
+                "   linear, square, armature offset {:+.0} mm: dynamic {:.1}",
+                offset * 1e3,
+                y.damping_peak_n_s_per_m
+            );
         }
     }
-    println!("== connections, built, linear, square, 10 Hz 4.03 mm, r = R_ext / R_branch = 1");
-    for conn in [Connection::Standard, Connection::Star, Connection::Delta] {
-        let r_branch = if conn == Connection::Standard {
-            7.0
-        } else {
-            35.0
-        };
+
+    println!("\n== matched load (R_ext = 7.97 ohm), designed, 15 Hz 12.7 mm (FEM P_rms 48.5 W)");
+    for (label, d) in [
+        ("square", designed.clone()),
+        ("smoothed", smoothed(&designed)),
+    ] {
         let ex = Excitation {
-            frequency: 10.0,
-            amplitude: 4.03e-3,
-            load_resistance: r_branch,
-            connection: conn,
+            load_resistance: 7.97,
+            ..fem
         };
-        show(&format!("{conn:?}"), &built, &ex, dynamic);
+        let e = evaluate(&d, &ex, DYNAMIC).unwrap();
+        println!(
+            "   {label}: mean {:.2} W, RMS of p(t) {:.2} W, copper {:.2} W, efficiency {:.3}",
+            e.power_mean_w, e.power_rms_w, e.copper_loss_w, e.efficiency
+        );
+    }
+
+    println!("\n== figure 3.11: built, 10 Hz 4.03 mm, r = R_ext / R_branch");
+    let r_coil = built.build().unwrap().coil_resistance;
+    for r in [0.0, 0.3, 1.0, 3.0, 10.0] {
+        let mut line = format!("   r = {r:<4}");
+        for conn in [Connection::Standard, Connection::Delta, Connection::Star] {
+            let branch = if conn == Connection::Standard {
+                r_coil
+            } else {
+                5.0 * r_coil
+            };
+            let ex = Excitation {
+                frequency: 10.0,
+                amplitude: 4.03e-3,
+                load_resistance: r * branch,
+                connection: conn,
+            };
+            let e = evaluate(&built, &ex, DYNAMIC).unwrap();
+            line += &format!(
+                "  {conn:?}: F {:.1} N, P {:.3} W;",
+                e.force_max_n, e.power_mean_w
+            );
+        }
+        println!("{line}");
+    }
+
+    println!("\n== scaling (eqs 2.49, 2.51), alpha = L/R of the designed coil");
+    let m = designed.build().unwrap();
+    let alpha = m.coil_inductance / m.coil_resistance;
+    let w15 = core::f64::consts::TAU * 15.0;
+    for sc in [0.5, 2.0, 4.0] {
+        println!(
+            "   Sc {sc}: r_fv ratio {:.3} (Sc^3 = {:.3}), thesis alpha 0.00321: {:.3}",
+            damping_ratio_vs_scale(sc, w15, alpha),
+            sc * sc * sc,
+            damping_ratio_vs_scale(sc, w15, 0.00321)
+        );
+    }
+    for f in [5.0, 30.0, 60.0] {
+        println!(
+            "   {f} Hz vs 15 Hz at Sc 1: {:.4}",
+            damping_ratio_vs_frequency(1.0, w15, core::f64::consts::TAU * f, alpha)
+        );
+    }
+
+    println!("\n== table 2.2 loads, designed coil at 15 Hz");
+    for rule in [
+        LoadRule::MaximumDamping,
+        LoadRule::MaximumPowerResistive,
+        LoadRule::MaximumPowerInductive,
+        LoadRule::ConjugateMatch,
+    ] {
+        let c = choose_load(rule, m.coil_resistance, m.coil_inductance, w15, 1.0);
+        println!(
+            "   {rule:?}: R_ext {:.3} ohm, C {:?}, mean power per (1 V peak)^2 {:.5} W",
+            c.resistance, c.series_capacitance, c.power_mean
+        );
     }
 }

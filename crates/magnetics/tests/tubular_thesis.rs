@@ -96,31 +96,53 @@ fn coil_resistance_and_alpha_of_the_prototype_winding() {
 
 #[test]
 fn short_circuit_damping_of_the_built_machine_at_10_hz_3_82_mm() {
-    // Thesis section 3.3.2: measured ~200 N s/m (figure 3.8/3.9), designed 238 N s/m.
+    // Thesis section 3.3.2: measured ~200 N s/m (figures 3.8, 3.9), designed 238 N s/m. The
+    // armature's position relative to the stator is not published, and at this small stroke
+    // (3.82 mm against 8.47 mm coils) it matters: each value is scanned over the offsets
+    // 0..tau/6, which covers every alignment of poles and coil edges (0 = centred, where every
+    // pole straddles a coil edge: the least damping).
     let ex = Excitation::default(); // 10 Hz, 3.82 mm, R_ext = 0, standard
     let built = TubularDamper::built_prototype();
-    let peak = |d: &TubularDamper, model| evaluate(d, &ex, model).unwrap().damping_short_n_s_per_m;
-    let dyn_square = peak(&built, DYNAMIC);
-    let dyn_smooth = peak(&smoothed(built.clone()), DYNAMIC);
-    let dyn_sat = peak(&saturating(built.clone()), DYNAMIC);
-    let dyn_sat_smooth = peak(&smoothed(saturating(built.clone())), DYNAMIC);
-    let lumped = peak(&built, Model::Lumped);
+    let range = |design: &TubularDamper, model| {
+        let (mut lo, mut hi) = (f64::MAX, 0.0f64);
+        for k in 0..=6 {
+            let d = TubularDamper {
+                armature_offset: k as f64 * 25.4e-3 / 36.0,
+                ..design.clone()
+            };
+            let v = evaluate(&d, &ex, model).unwrap().damping_short_n_s_per_m;
+            lo = lo.min(v);
+            hi = hi.max(v);
+        }
+        (lo, hi)
+    };
+    let square = range(&built, DYNAMIC);
+    let smooth = range(&smoothed(built.clone()), DYNAMIC);
+    let sat = range(&saturating(built.clone()), DYNAMIC);
+    let sat_smooth = range(&smoothed(saturating(built.clone())), DYNAMIC);
+    let lumped = range(&built, Model::Lumped);
     let thesis = evaluate(&built, &ex, Model::Lumped)
         .unwrap()
         .damping_short_thesis_n_s_per_m;
     eprintln!(
-        "built, 10 Hz 3.82 mm, F_max/v_max: dynamic square {dyn_square:.1}, smoothed \
-         {dyn_smooth:.1}, saturating square {dyn_sat:.1}, saturating smoothed \
-         {dyn_sat_smooth:.1}, small-stroke {lumped:.1}, thesis pairs formula {thesis:.1}"
+        "built, 10 Hz 3.82 mm, F_max/v_max over the armature offset: dynamic square {square:.1?}, \
+         smoothed {smooth:.1?}, saturating square {sat:.1?}, saturating smoothed \
+         {sat_smooth:.1?}, small-stroke {lumped:.1?}, thesis pairs formula {thesis:.1}"
     );
-    // The baseline (linear iron, square profile, coil by coil) lands on the measurement.
-    assert!(rel(dyn_square, 200.0) < 0.05, "{dyn_square}");
-    // Smoothing lowers it (less flux change per coil); saturating iron without any return path
-    // outside the tube halves it (the lumped circuit forces all flux through the 1.13 mm tube,
-    // while the FEM lost only 22 % of its force to saturation: thesis figure 2.10).
-    assert!(dyn_smooth < dyn_square && dyn_smooth > 0.8 * 200.0);
-    assert!(dyn_sat < 0.7 * 200.0 && dyn_sat > 0.4 * 200.0);
-    assert!(dyn_sat_smooth < dyn_sat);
+    // Linear iron, smoothed profile: the measurement lies inside hevis's range.
+    assert!(smooth.0 < 200.0 && smooth.1 > 200.0, "{smooth:?}");
+    // Square profile: centred it lands on the measurement, elsewhere up to 60 % above.
+    assert!(
+        rel(square.0, 200.0) < 0.05 && square.1 < 1.7 * 200.0,
+        "{square:?}"
+    );
+    // Saturating iron without any return path outside the tube underestimates at every
+    // position: the lumped circuit forces all the flux through the 1.13 mm tube, while the FEM
+    // lost only 22 % of its force to saturation (thesis figure 2.10).
+    assert!(
+        sat.1 < 200.0 && sat_smooth.1 < sat.1,
+        "{sat:?} {sat_smooth:?}"
+    );
     // The thesis's own lumped recipe (eq 2.41 with all turns excited, times 3 pairs) overstates
     // the force more than threefold (ERRATA.md).
     assert!(thesis > 3.0 * 200.0, "{thesis}");

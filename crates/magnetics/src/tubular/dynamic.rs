@@ -180,10 +180,9 @@ fn table_row(n: usize, steps: usize) -> usize {
     let quarter = steps / 4;
     if n <= quarter {
         n + quarter
-    } else if n >= 3 * quarter {
-        n - 3 * quarter
     } else {
-        3 * quarter - n
+        // Past the first quarter the stroke mirrors about 3N/4 (and wraps after it).
+        n.abs_diff(3 * quarter)
     }
 }
 

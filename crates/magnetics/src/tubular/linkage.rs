@@ -228,9 +228,9 @@ impl CoilLayout {
     #[inline]
     pub fn linkage_gradients(&self, x: f64, out: &mut [f64]) {
         let mut below = self.turn_flux(self.first_edge - x);
-        for k in 0..self.coils {
+        for (k, gradient) in out[..self.coils].iter_mut().enumerate() {
             let above = self.turn_flux(self.edge(k + 1) - x);
-            out[k] = -self.turn_density * (above - below);
+            *gradient = -self.turn_density * (above - below);
             below = above;
         }
     }
