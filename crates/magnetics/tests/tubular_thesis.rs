@@ -595,6 +595,18 @@ fn bad_input_is_a_typed_one_line_error() {
 }
 
 #[test]
+fn connections_parse_from_their_names() {
+    assert_eq!(
+        "standard".parse::<Connection>().unwrap(),
+        Connection::Standard
+    );
+    assert_eq!("Star".parse::<Connection>().unwrap(), Connection::Star);
+    assert_eq!("delta".parse::<Connection>().unwrap(), Connection::Delta);
+    let err = "wye".parse::<Connection>().unwrap_err().to_string();
+    assert!(err.contains("wye") && err.contains("connection"), "{err}");
+}
+
+#[test]
 fn lumped_outputs_are_finite_over_the_acceptance_sweep() {
     // No silent NaN anywhere on the figure 2.6 grid, and every point evaluates.
     for i in 0..59 {

@@ -28,6 +28,7 @@ use crate::winding::Winding;
 
 use super::circuit::{CircuitGeometry, CircuitSolution};
 use super::linkage::{CoilLayout, MAX_COILS};
+use super::DamperError;
 
 /// How the coils are connected to the load (thesis figure 3.7).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -39,6 +40,23 @@ pub enum Connection {
     Star,
     /// Phases of series coils in delta, to a delta load of branch `R_ext`.
     Delta,
+}
+
+impl core::str::FromStr for Connection {
+    type Err = DamperError;
+
+    /// `"standard"`, `"star"` or `"delta"` (ASCII case-insensitive).
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.to_ascii_lowercase().as_str() {
+            "standard" => Ok(Connection::Standard),
+            "star" => Ok(Connection::Star),
+            "delta" => Ok(Connection::Delta),
+            _ => Err(DamperError::UnknownName {
+                what: "connection",
+                name: s.to_string(),
+            }),
+        }
+    }
 }
 
 /// Largest number of channels (the standard connection has one per coil).

@@ -87,6 +87,14 @@ pub enum DamperError {
     /// A tabulated B-H curve that is not a valid magnetization curve.
     #[error("B-H table: {0}")]
     BadBhTable(String),
+    /// A name (of a connection, ...) that is not one of the known ones.
+    #[error("unknown {what} {name:?}")]
+    UnknownName {
+        /// What was named.
+        what: &'static str,
+        /// The name given.
+        name: String,
+    },
     /// A winding that cannot be made.
     #[error(transparent)]
     Winding(#[from] WindingError),
