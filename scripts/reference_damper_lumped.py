@@ -27,9 +27,15 @@ computed by the mpmath linear circuit above, i.e. by numerical optimisation rath
 stationarity conditions; the script also prints those conditions' closed-form solution for ideal
 iron (tau_m/tau_i = 1, tau = 2 sqrt(2 mu_rec (r_w^2 - r_s^2) ln(r_c/r_w))) as a check.
 
+The optional return path outside the tube (an annulus r_p..r_p + d at the tube's magnetic
+potential) is solved here for the tube's own flux density B_t from
+A_t B_t + mu0 A_out H(B_t) = phi by findroot (Rust: Newton on the combined law in H); for
+those rows b_tube_T is not checked (nan).
+
 Run: python3 scripts/reference_damper_lumped.py   (a few seconds; deterministic)
 """
 import csv
+import math
 import os
 
 import mpmath as mp
@@ -92,7 +98,7 @@ def h_table(hs, bs):
     return h_of_b
 
 
-def solve(geo, h_iron, fringing=0.0, brem=BREM, murec=MUREC):
+def solve(geo, h_iron, fringing=0.0, brem=BREM, murec=MUREC, return_depth=0.0):
     rs, rw, ra, rc, rp = (mp.mpf(geo[k]) for k in ("rs", "rw", "ra", "rc", "rp"))
     tau = mp.mpf(geo["tau"])
     tau_i = tau / (1 + mp.mpf(geo["ratio"]))
@@ -100,6 +106,16 @@ def solve(geo, h_iron, fringing=0.0, brem=BREM, murec=MUREC):
     area_m = mp.pi * (rw**2 - rs**2)
     area_t = mp.pi * (rp**2 - rc**2)
     l_eff = min(tau_i / 2 + mp.mpf(fringing) * (rc - rw), tau / 2)
+    depth = mp.mpf(return_depth)
+    area_o = mp.pi * ((rp + depth) ** 2 - rp**2)
+
+    def tube_h(phi):
+        # Tube and outside annulus share the MMF H tau: A_t B_t + mu0 A_o H(B_t) = phi.
+        if depth == 0:
+            return h_iron(phi / area_t)
+        bt = mp.findroot(lambda b: area_t * b + MU0 * area_o * h_iron(b) - phi,
+                         (mp.mpf(0), phi / area_t), solver="illinois")
+        return h_iron(bt)
     knots = getattr(h_iron, "knots", None)
 
     def pole_b(phi, r):
@@ -122,7 +138,7 @@ def solve(geo, h_iron, fringing=0.0, brem=BREM, murec=MUREC):
         bm = phi / area_m
         hm = (bm - brem) / (MU0 * murec)
         gap = mp.quad(lambda r: phi / (2 * mp.pi * r * l_eff * MU0), [rw, ra, rc])
-        return hm * tau_m + 2 * pole_integral(phi) + h_iron(phi / area_t) * tau + 2 * gap
+        return hm * tau_m + 2 * pole_integral(phi) + tube_h(phi) * tau + 2 * gap
 
     phi = mp.findroot(g, (mp.mpf(0), brem * area_m), solver="illinois")
     return dict(bm=phi / area_m, flux_per_pitch=phi / tau, b_tube=phi / area_t)
@@ -155,11 +171,24 @@ def main():
                     [kind, repr(mu), repr(js), repr(fringing)]
                     + [repr(float(geo[k])) for k in ("rs", "rw", "ra", "rc", "rp", "tau", "ratio")]
                     + [repr(float(res[k])) for k in ("bm", "flux_per_pitch", "b_tube")]
+                    + [repr(0.0)]
                 )
+    # The outside return path (depth tau / pi) on the prototype, every law.
+    for kind, mu, js, law in laws + [table_law]:
+        geo = dict(PROTOTYPE)
+        depth = geo["tau"] / math.pi
+        res = solve(geo, law, 0.0, return_depth=depth)
+        rows.append(
+            [kind, repr(mu), repr(js), repr(0.0)]
+            + [repr(float(geo[k])) for k in ("rs", "rw", "ra", "rc", "rp", "tau", "ratio")]
+            + [repr(float(res[k])) for k in ("bm", "flux_per_pitch")]
+            + [repr(float("nan")), repr(depth)]
+        )
     with open(os.path.join(OUT, "damper_lumped.csv"), "w", newline="") as f:
         w = csv.writer(f, lineterminator="\n")
         w.writerow(["iron", "mu_r", "js_T", "fringing", "rs_m", "rw_m", "ra_m", "rc_m", "rp_m",
-                    "tau_m", "ratio", "bm_T", "flux_per_pitch_Wb_per_m", "b_tube_T"])
+                    "tau_m", "ratio", "bm_T", "flux_per_pitch_Wb_per_m", "b_tube_T",
+                    "return_depth_m"])
         w.writerows(rows)
     with open(os.path.join(OUT, "damper_bh_table.csv"), "w", newline="") as f:
         w = csv.writer(f, lineterminator="\n")

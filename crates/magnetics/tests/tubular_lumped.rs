@@ -33,6 +33,7 @@ fn design_from(table: &Table, row: &[String]) -> TubularDamper {
         magnet_to_pole_ratio: table.f(row, "ratio"),
         iron,
         fringing: table.f(row, "fringing"),
+        return_depth: table.f(row, "return_depth_m"),
         ..TubularDamper::default()
     }
 }
@@ -59,6 +60,9 @@ fn circuit_matches_the_mpmath_reference() {
         .enumerate()
         {
             let want = table.f(row, col);
+            if want.is_nan() {
+                continue; // not given for the rows with an outside return path
+            }
             let e = rel(got, want);
             worst[k] = worst[k].max(e);
             assert!(e < tol, "{col}: {got} vs {want} ({}) row {row:?}", e);
@@ -88,6 +92,18 @@ fn prototype_tube_is_far_beyond_saturation_with_linear_iron() {
         "past the knee, only mu0 slope beyond J_s"
     );
     assert!(saturating.iterations > 0 && saturating.iterations < 60);
+    // A return path outside the tube (depth tau / pi) takes the excess: the tube stays near
+    // saturation and the flux recovers most of the way to the linear value.
+    let with_return = TubularDamper {
+        iron: IronModel::Atan(AtanBh::default()),
+        return_depth: 25.4e-3 / core::f64::consts::PI,
+        ..TubularDamper::default()
+    }
+    .circuit()
+    .unwrap();
+    assert!(with_return.flux > saturating.flux && with_return.flux < linear.flux);
+    assert!(with_return.tube_flux_density < saturating.tube_flux_density);
+    assert!(with_return.tube_flux_density > 2.0 && with_return.tube_flux_density < 2.4);
 }
 
 fn flux_per_pitch(ratio: f64, tau: f64, mu: f64, fringing: f64) -> f64 {

@@ -33,6 +33,15 @@ fn saturating(design: TubularDamper) -> TubularDamper {
     }
 }
 
+/// Saturating iron with the flux free to return outside the tube over `tau / pi`.
+fn saturating_with_return(design: TubularDamper) -> TubularDamper {
+    let depth = design.pitch / core::f64::consts::PI;
+    TubularDamper {
+        return_depth: depth,
+        ..saturating(design)
+    }
+}
+
 /// Bisection for the r_a at which `f(r_a)` equals `target` (f increasing or decreasing).
 fn solve_ra(f: impl Fn(f64) -> f64, target: f64) -> f64 {
     let (mut lo, mut hi) = (19.5e-3, 21.0e-3);
@@ -120,6 +129,8 @@ fn short_circuit_damping_of_the_built_machine_at_10_hz_3_82_mm() {
     let smooth = range(&smoothed(built.clone()), DYNAMIC);
     let sat = range(&saturating(built.clone()), DYNAMIC);
     let sat_smooth = range(&smoothed(saturating(built.clone())), DYNAMIC);
+    let ret = range(&saturating_with_return(built.clone()), DYNAMIC);
+    let ret_smooth = range(&smoothed(saturating_with_return(built.clone())), DYNAMIC);
     let lumped = range(&built, Model::Lumped);
     let thesis = evaluate(&built, &ex, Model::Lumped)
         .unwrap()
@@ -127,7 +138,8 @@ fn short_circuit_damping_of_the_built_machine_at_10_hz_3_82_mm() {
     eprintln!(
         "built, 10 Hz 3.82 mm, F_max/v_max over the armature offset: dynamic square {square:.1?}, \
          smoothed {smooth:.1?}, saturating square {sat:.1?}, saturating smoothed \
-         {sat_smooth:.1?}, small-stroke {lumped:.1?}, thesis pairs formula {thesis:.1}"
+         {sat_smooth:.1?}, saturating with outside return, square {ret:.1?}, smoothed \
+         {ret_smooth:.1?}, small-stroke {lumped:.1?}, thesis pairs formula {thesis:.1}"
     );
     // Linear iron, smoothed profile: the measurement lies inside hevis's range.
     assert!(smooth.0 < 200.0 && smooth.1 > 200.0, "{smooth:?}");
@@ -160,6 +172,12 @@ fn designed_machine_at_the_fem_operating_point() {
     let square = evaluate(&designed, &ex, DYNAMIC).unwrap();
     let smooth = evaluate(&smoothed(designed.clone()), &ex, DYNAMIC).unwrap();
     let sat = evaluate(&saturating(designed.clone()), &ex, DYNAMIC).unwrap();
+    let ret = evaluate(
+        &smoothed(saturating_with_return(designed.clone())),
+        &ex,
+        DYNAMIC,
+    )
+    .unwrap();
     eprintln!(
         "designed, 15 Hz 12.7 mm: square F_max {:.1} N ({:.1} N s/m), smoothed {:.1} N ({:.1}), \
          saturating square {:.1} N ({:.1})",
@@ -176,6 +194,48 @@ fn designed_machine_at_the_fem_operating_point() {
     assert!(rel(smooth.damping_peak_n_s_per_m, 238.0) < 0.05);
     assert!(rel(smooth.force_max_n, 284.5) < 0.05);
     assert!(sat.damping_peak_n_s_per_m < 238.0);
+    // Saturating iron with the outside return path and the smoothed profile: within 20 %.
+    eprintln!(
+        "saturating with return, smoothed: {:.1} N s/m",
+        ret.damping_peak_n_s_per_m
+    );
+    assert!(rel(ret.damping_peak_n_s_per_m, 238.0) < 0.2);
+}
+
+#[test]
+fn saturation_penalty_of_figure_2_10() {
+    // Thesis figure 2.10 (FEM, 7.203 mm, 5 Hz): removing saturation raises the force 28.7 %.
+    let ex = Excitation {
+        frequency: 5.0,
+        amplitude: 7.203e-3,
+        ..Excitation::default()
+    };
+    for profile in [
+        FluxProfile::Square,
+        FluxProfile::Smoothed {
+            half_width: 5.22e-3,
+        },
+    ] {
+        let d = TubularDamper {
+            flux_profile: profile,
+            ..TubularDamper::default()
+        };
+        let linear = evaluate(&d, &ex, DYNAMIC).unwrap().force_max_n;
+        let closed = evaluate(&saturating(d.clone()), &ex, DYNAMIC)
+            .unwrap()
+            .force_max_n;
+        let open = evaluate(&saturating_with_return(d.clone()), &ex, DYNAMIC)
+            .unwrap()
+            .force_max_n;
+        eprintln!(
+            "{profile:?}: linear / saturating = {:.3} (tube only), {:.3} (with outside return)",
+            linear / closed,
+            linear / open
+        );
+        // Tube only: far too strong a penalty; with the return path: close to the FEM's.
+        assert!(linear / closed > 1.6);
+        assert!(linear / open > 1.1 && linear / open < 1.45);
+    }
 }
 
 #[test]

@@ -37,6 +37,14 @@
 //!   part of the gap. Without it the air-gap permeance is proportional to `tau_i`, which is why the
 //!   lumped optimum of `phi / tau` sits at `tau_m / tau_i = 1` (ERRATA.md).
 //!
+//! - **Outside return path** `d >= 0`: a non-magnetic annulus `r_p..r_p + d` outside the tube
+//!   that carries flux axially in parallel with it, at the tube's magnetic potential difference
+//!   (`phi = A_t B_t(H) + mu0 A_out H`, the same `H` over the same pitch). Without it (the
+//!   thesis's circuit) a saturated tube must still carry every line of flux, which no real
+//!   machine does: once the tube saturates its incremental permeability is `mu0` and the field
+//!   spreads outside. A periodic field of pitch `tau` decays outside over about `tau / pi`, the
+//!   natural depth to use.
+//!
 //! # Accuracy and domain
 //! The linear solution is closed form (rounding only). The saturating solution is converged to a
 //! relative `1e-12` in `phi`; the pole quadrature is exact to about `1e-9` relative for the
@@ -107,6 +115,24 @@ impl IronModel {
         }
     }
 
+    /// The `H` (A/m) at which `B(H) + mu0 k H = b` (iron in parallel with `k` times its area of
+    /// non-magnetic return path, `b` the flux over the iron's area), and `dH/db` (m/H).
+    pub fn h_of_b_parallel(&self, b: f64, k: f64) -> (f64, f64) {
+        if k == 0.0 {
+            return self.h_of_b(b);
+        }
+        match self {
+            IronModel::Linear {
+                relative_permeability,
+            } => {
+                let nu = 1.0 / (MU0 * (relative_permeability + k));
+                (b * nu, nu)
+            }
+            IronModel::Atan(law) => law.h_of_b_parallel(b, k),
+            IronModel::Table(table) => table.h_of_b_parallel(b, k),
+        }
+    }
+
     /// `true` for [`IronModel::Linear`], whose circuit has the closed form eq 2.12.
     #[inline]
     pub fn is_linear(&self) -> bool {
@@ -170,22 +196,31 @@ impl AtanBh {
         (b, db)
     }
 
-    /// `H(B)` (A/m) and `dH/dB`, by Newton's method from a lower bound.
-    ///
-    /// `B(H)` is odd, increasing and concave for `H > 0`, so Newton's iteration started below
-    /// the root climbs to it monotonically. Both `B / (mu0 mu_i)` and `(B - J_s) / mu0` are lower
-    /// bounds of the root (the law lies below both of its asymptotes).
+    /// `H(B)` (A/m) and `dH/dB`, by Newton's method from a lower bound; see
+    /// [`AtanBh::h_of_b_parallel`].
     pub fn h_of_b(&self, b: f64) -> (f64, f64) {
+        self.h_of_b_parallel(b, 0.0)
+    }
+
+    /// `H` with `B(H) + mu0 k H = b`, and `dH/db`, by Newton's method from a lower bound.
+    ///
+    /// `B(H) + mu0 k H` is odd, increasing and concave for `H > 0`, so Newton's iteration
+    /// started below the root climbs to it monotonically. Both `b / (mu0 (mu_i + k))` and
+    /// `(b - J_s) / (mu0 (1 + k))` are lower bounds of the root (the law lies below both of its
+    /// asymptotes).
+    pub fn h_of_b_parallel(&self, b: f64, k: f64) -> (f64, f64) {
         let mag = b.abs();
+        let extra = MU0 * k;
         if mag == 0.0 {
             let (_, db) = self.b_of_h(0.0);
-            return (0.0, 1.0 / db);
+            return (0.0, 1.0 / (db + extra));
         }
-        let mut h = (mag / (MU0 * self.initial_relative_permeability))
-            .max((mag - self.saturation_polarization) / MU0);
+        let mut h = (mag / (MU0 * (self.initial_relative_permeability + k)))
+            .max((mag - self.saturation_polarization) / (MU0 * (1.0 + k)));
         let mut db = 1.0;
         for _ in 0..100 {
             let (bh, dbh) = self.b_of_h(h);
+            let (bh, dbh) = (bh + extra * h, dbh + extra);
             db = dbh;
             let step = (mag - bh) / dbh;
             h += step;
@@ -253,6 +288,36 @@ impl BhTable {
         &self.b
     }
 
+    /// `H` with `B(H) + mu0 k H = b` (A/m) and `dH/db`: the sum is piecewise linear with the
+    /// table's breakpoints, so this is exact.
+    pub fn h_of_b_parallel(&self, b: f64, k: f64) -> (f64, f64) {
+        if k == 0.0 {
+            return self.h_of_b(b);
+        }
+        let mag = b.abs();
+        let extra = MU0 * k;
+        let n = self.b.len();
+        let total = |j: usize| self.b[j] + extra * self.h[j];
+        let (h, nu) = if mag >= total(n - 1) {
+            let nu = 1.0 / (MU0 + extra);
+            (self.h[n - 1] + (mag - total(n - 1)) * nu, nu)
+        } else {
+            // First breakpoint whose total exceeds mag (the totals increase strictly).
+            let (mut lo, mut hi) = (0usize, n - 1);
+            while hi - lo > 1 {
+                let mid = (lo + hi) / 2;
+                if total(mid) <= mag {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            let nu = (self.h[hi] - self.h[lo]) / (total(hi) - total(lo));
+            (self.h[lo] + (mag - total(lo)) * nu, nu)
+        };
+        (h.copysign(b), nu)
+    }
+
     /// `H(B)` (A/m) and `dH/dB` (m/H) by linear interpolation.
     pub fn h_of_b(&self, b: f64) -> (f64, f64) {
         let mag = b.abs();
@@ -286,6 +351,9 @@ pub struct CircuitGeometry {
     pub magnet_length: f64,
     /// Pole length `tau_i` (m).
     pub pole_length: f64,
+    /// Depth of the non-magnetic return path outside the tube (m; 0 = none, the thesis's
+    /// circuit).
+    pub return_depth: f64,
 }
 
 impl CircuitGeometry {
@@ -307,6 +375,13 @@ impl CircuitGeometry {
     pub fn tube_area(&self) -> f64 {
         let (rc, rp) = (self.tube_inner_radius, self.tube_outer_radius);
         core::f64::consts::PI * (rp - rc) * (rp + rc)
+    }
+
+    /// Cross-section of the outside return path `pi ((r_p + d)^2 - r_p^2)` (m^2).
+    #[inline]
+    pub fn return_area(&self) -> f64 {
+        let d = self.return_depth;
+        core::f64::consts::PI * d * (2.0 * self.tube_outer_radius + d)
     }
 
     /// Magnetic gap `g = r_c - r_w` (air and coil), m.
@@ -347,7 +422,8 @@ pub struct CircuitSolution {
     pub flux: f64,
     /// Flux per pitch `phi / tau` (Wb/m), the objective of thesis figure 2.6.
     pub flux_per_pitch: f64,
-    /// Axial flux density in the conductor tube (T).
+    /// Axial flux density in the conductor tube (T); with an outside return path, the part of
+    /// the flux the tube itself carries.
     pub tube_flux_density: f64,
     /// Radial flux density in the pole at its outer radius `r_w`, its largest (T).
     pub pole_flux_density_max: f64,
@@ -417,7 +493,8 @@ pub fn solve(
             } else {
                 rw * rw / 2.0 / (mu_fe * tau_i)
             };
-            let k_tube = area_m * tau / (area_t * mu_fe);
+            // Tube in parallel with the outside return path (none by default).
+            let k_tube = area_m * tau / (area_t * mu_fe + MU0 * g.return_area());
             let k_gap = gap_per_flux * area_m; // = 2 k_air + 2 k_coil
             let b_m = magnet.remanence * tau_m / (tau_m + mu_rec * (2.0 * k_pole + k_tube + k_gap));
             (b_m * area_m, 0)
@@ -431,7 +508,7 @@ pub fn solve(
         magnet_field_strength: (b_m - magnet.remanence) / mu_rec,
         flux,
         flux_per_pitch: flux / tau,
-        tube_flux_density: flux / area_t,
+        tube_flux_density: tube_flux_density(g, iron, flux),
         pole_flux_density_max: flux / (core::f64::consts::PI * rw * tau_i),
         gap_flux_density_max: flux / (two_pi_l * rw),
         coil_flux_density_inner: flux / (two_pi_l * g.coil_inner_radius),
@@ -439,6 +516,17 @@ pub fn solve(
         gap_flux_length: l_eff,
         iterations,
     }
+}
+
+/// Flux density in the tube itself when `flux` returns through the tube and the outside path.
+fn tube_flux_density(g: &CircuitGeometry, iron: &IronModel, flux: f64) -> f64 {
+    let area_t = g.tube_area();
+    let area_o = g.return_area();
+    if area_o == 0.0 {
+        return flux / area_t;
+    }
+    let (h, _) = iron.h_of_b_parallel(flux / area_t, area_o / area_t);
+    (flux - MU0 * area_o * h) / area_t
 }
 
 /// MMF balance `G(phi)` and `dG/dphi` with a nonlinear iron law.
@@ -457,9 +545,10 @@ fn mmf_balance(
     let mut slope = g.magnet_length / (mu_rec * area_m);
 
     // Tube, over one pitch.
-    let (h_t, nu_t) = iron.h_of_b(flux / g.tube_area());
+    let area_t = g.tube_area();
+    let (h_t, nu_t) = iron.h_of_b_parallel(flux / area_t, g.return_area() / area_t);
     value += h_t * g.pitch();
-    slope += nu_t * g.pitch() / g.tube_area();
+    slope += nu_t * g.pitch() / area_t;
 
     // Both half poles: 2 ∫ H(B(r)) dr, B(r) = flux * shape(r).
     let inv = 1.0 / (core::f64::consts::PI * (rw - rs) * (rw + rs) * g.pole_length);

@@ -136,6 +136,9 @@ pub struct TubularDamper {
     pub iron: IronModel,
     /// Fringing allowance factor `c_f` (0 = off; see [`circuit`]).
     pub fringing: f64,
+    /// Depth of a non-magnetic return path outside the tube (m at scale 1; 0 = off, the
+    /// thesis's circuit; see [`circuit`]; `pitch / pi` is the natural choice).
+    pub return_depth: f64,
     /// Wire gauge (AWG, 0-40).
     pub awg: f64,
     /// Turns of each coil.
@@ -170,6 +173,7 @@ impl Default for TubularDamper {
             magnet: MagnetMaterial::default(),
             iron: IronModel::linear(1000.0),
             fringing: 0.0,
+            return_depth: 0.0,
             awg: 28.0,
             turns: TurnsSpec::FromFill(PROTOTYPE_FILL_FACTOR),
             conductivity: winding::COPPER_CONDUCTIVITY,
@@ -302,6 +306,7 @@ impl TubularDamper {
             tube_outer_radius: rp,
             magnet_length: pitch - pole_length,
             pole_length,
+            return_depth: self.return_depth * sc,
         })
     }
 
@@ -338,6 +343,13 @@ impl TubularDamper {
                 name: "fringing factor",
                 requirement: "non-negative and finite",
                 value: self.fringing,
+            });
+        }
+        if !(self.return_depth >= 0.0 && self.return_depth.is_finite()) {
+            return Err(DamperError::Invalid {
+                name: "outside return depth",
+                requirement: "non-negative and finite",
+                value: self.return_depth,
             });
         }
         if !self.armature_offset.is_finite() {
