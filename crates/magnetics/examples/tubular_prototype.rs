@@ -27,6 +27,13 @@ fn saturating(d: &TubularDamper) -> TubularDamper {
     }
 }
 
+fn with_return(d: &TubularDamper) -> TubularDamper {
+    TubularDamper {
+        return_depth: d.pitch / core::f64::consts::PI,
+        ..saturating(d)
+    }
+}
+
 fn main() {
     let designed = TubularDamper::default();
     let built = TubularDamper::built_prototype();
@@ -75,6 +82,14 @@ fn main() {
                 ..saturating(&designed)
             },
         ),
+        ("atan, return tau/pi", with_return(&designed)),
+        (
+            "linear, return tau/pi",
+            TubularDamper {
+                return_depth: designed.pitch / core::f64::consts::PI,
+                ..designed.clone()
+            },
+        ),
     ] {
         let c = d.circuit().unwrap();
         println!(
@@ -110,6 +125,8 @@ fn main() {
             ("linear, smoothed", smoothed(d)),
             ("atan, square", saturating(d)),
             ("atan, smoothed", smoothed(&saturating(d))),
+            ("atan + return, square", with_return(d)),
+            ("atan + return, smoothed", smoothed(&with_return(d))),
             (
                 "linear, square, fringing 0.5",
                 TubularDamper {
