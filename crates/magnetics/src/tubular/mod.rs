@@ -26,7 +26,8 @@
 //! `scale`; the wire gauge is not (thesis eqs 2.45-2.47 keep the gauge).
 //!
 //! # Known limits (see also ERRATA.md)
-//! No leakage flux (all magnet flux crosses the gap radially), end poles carry one magnet's flux
+//! No leakage flux between poles (all magnet flux crosses the gap radially), end poles carry one
+//! magnet's flux
 //! at the interior operating point, no cogging force, no eddy currents in the tube, no mutual
 //! inductance between coils, a linear magnet. The armature position relative to the stator is not
 //! given by the thesis: it is [`TubularDamper::armature_offset`] (0 = centred).
@@ -106,8 +107,8 @@ pub enum DamperError {
 /// `2 r_s = 12.7 mm`, `2 r_w = 38.1 mm` N42 magnets, `r_a = 20.4 mm` (not given by the thesis;
 /// consistent with 7.97 ohm and alpha = 0.00321 s), 4 poles and 3 magnets,
 /// `tau_m / tau_i = 3`, `tau = 25.4 mm`, AWG 28 at fill factor 0.68 (275 turns, the design),
-/// copper at 5.96e7 S/m, linear iron `mu_r = 1000`, no fringing, square flux profile, armature
-/// centred.
+/// copper at 5.96e7 S/m, linear iron `mu_r = 1000`, no fringing, no return path outside the
+/// tube, square flux profile, armature centred.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TubularDamper {
     /// Shaft radius `r_s` (m, >= 0).
