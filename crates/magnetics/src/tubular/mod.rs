@@ -27,9 +27,8 @@
 //!
 //! # Known limits (see also ERRATA.md)
 //! No leakage flux between poles (all magnet flux crosses the gap radially), end poles carry one
-//! magnet's flux
-//! at the interior operating point, no cogging force, no eddy currents in the tube, no mutual
-//! inductance between coils, a linear magnet. The armature position relative to the stator is not
+//! magnet's flux at the interior operating point, no cogging force, no eddy currents in the tube,
+//! no mutual inductance between coils, a linear magnet. The armature position relative to the stator is not
 //! given by the thesis: it is [`TubularDamper::armature_offset`] (0 = centred).
 
 pub mod circuit;
