@@ -161,6 +161,24 @@ fn main() {
         }
     }
 
+    println!("\n== F_max against tau_m/tau_i (tau 25.4 mm, 12.7 mm, 15 Hz, shorted; FEM: 2.3-3.1)");
+    for (label, d) in [
+        ("linear, square", designed.clone()),
+        ("linear, smoothed", smoothed(&designed)),
+        ("atan + return, smoothed", smoothed(&with_return(&designed))),
+    ] {
+        let mut line = format!("   {label:<24}");
+        for ratio in [0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0] {
+            let dd = TubularDamper {
+                magnet_to_pole_ratio: ratio,
+                ..d.clone()
+            };
+            let e = evaluate(&dd, &fem, DYNAMIC).unwrap();
+            line += &format!(" {ratio}: {:.0} N", e.force_max_n);
+        }
+        println!("{line}");
+    }
+
     println!("\n== matched load (R_ext = 7.97 ohm), designed, 15 Hz 12.7 mm (FEM P_rms 48.5 W)");
     for (label, d) in [
         ("square", designed.clone()),
