@@ -26,9 +26,9 @@
 //! `scale`; the wire gauge is not (thesis eqs 2.45-2.47 keep the gauge).
 //!
 //! # Known limits (see also ERRATA.md)
-//! No leakage flux (all magnet flux crosses the gap radially), end poles carry one magnet's flux
-//! at the interior operating point, no cogging force, no eddy currents in the tube, no mutual
-//! inductance between coils, a linear magnet. The armature position relative to the stator is not
+//! No leakage flux between poles (all magnet flux crosses the gap radially), end poles carry one
+//! magnet's flux at the interior operating point, no cogging force, no eddy currents in the tube,
+//! no mutual inductance between coils, a linear magnet. The armature position relative to the stator is not
 //! given by the thesis: it is [`TubularDamper::armature_offset`] (0 = centred).
 
 pub mod circuit;
@@ -87,6 +87,14 @@ pub enum DamperError {
     /// A tabulated B-H curve that is not a valid magnetization curve.
     #[error("B-H table: {0}")]
     BadBhTable(String),
+    /// A name (of a connection, ...) that is not one of the known ones.
+    #[error("unknown {what} {name:?}")]
+    UnknownName {
+        /// What was named.
+        what: &'static str,
+        /// The name given.
+        name: String,
+    },
     /// A winding that cannot be made.
     #[error(transparent)]
     Winding(#[from] WindingError),
@@ -98,8 +106,8 @@ pub enum DamperError {
 /// `2 r_s = 12.7 mm`, `2 r_w = 38.1 mm` N42 magnets, `r_a = 20.4 mm` (not given by the thesis;
 /// consistent with 7.97 ohm and alpha = 0.00321 s), 4 poles and 3 magnets,
 /// `tau_m / tau_i = 3`, `tau = 25.4 mm`, AWG 28 at fill factor 0.68 (275 turns, the design),
-/// copper at 5.96e7 S/m, linear iron `mu_r = 1000`, no fringing, square flux profile, armature
-/// centred.
+/// copper at 5.96e7 S/m, linear iron `mu_r = 1000`, no fringing, no return path outside the
+/// tube, square flux profile, armature centred.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TubularDamper {
     /// Shaft radius `r_s` (m, >= 0).
@@ -128,6 +136,9 @@ pub struct TubularDamper {
     pub iron: IronModel,
     /// Fringing allowance factor `c_f` (0 = off; see [`circuit`]).
     pub fringing: f64,
+    /// Depth of a non-magnetic return path outside the tube (m at scale 1; 0 = off, the
+    /// thesis's circuit; see [`circuit`]; `pitch / pi` is the natural choice).
+    pub return_depth: f64,
     /// Wire gauge (AWG, 0-40).
     pub awg: f64,
     /// Turns of each coil.
@@ -162,6 +173,7 @@ impl Default for TubularDamper {
             magnet: MagnetMaterial::default(),
             iron: IronModel::linear(1000.0),
             fringing: 0.0,
+            return_depth: 0.0,
             awg: 28.0,
             turns: TurnsSpec::FromFill(PROTOTYPE_FILL_FACTOR),
             conductivity: winding::COPPER_CONDUCTIVITY,
@@ -294,6 +306,7 @@ impl TubularDamper {
             tube_outer_radius: rp,
             magnet_length: pitch - pole_length,
             pole_length,
+            return_depth: self.return_depth * sc,
         })
     }
 
@@ -330,6 +343,13 @@ impl TubularDamper {
                 name: "fringing factor",
                 requirement: "non-negative and finite",
                 value: self.fringing,
+            });
+        }
+        if !(self.return_depth >= 0.0 && self.return_depth.is_finite()) {
+            return Err(DamperError::Invalid {
+                name: "outside return depth",
+                requirement: "non-negative and finite",
+                value: self.return_depth,
             });
         }
         if !self.armature_offset.is_finite() {
