@@ -72,7 +72,11 @@ fn cel_special(kc: f64, p: f64, c: f64, s: f64) -> f64 {
         // φ -> pi/2 - φ swaps the roles of cos and sin.
         if p == 0.0 {
             // cel(kc, 0, c, s) with s = 0 is c K(kc); otherwise divergent.
-            return if s == 0.0 { c * cel(kc, 1.0, 1.0, 1.0) } else { f64::INFINITY.copysign(s) };
+            return if s == 0.0 {
+                c * cel(kc, 1.0, 1.0, 1.0)
+            } else {
+                f64::INFINITY.copysign(s)
+            };
         }
         return cel(1.0 / kc, 1.0 / p, s, c) / (kc * p);
     }
@@ -86,7 +90,11 @@ fn cel_special(kc: f64, p: f64, c: f64, s: f64) -> f64 {
     }
     // 0 < kc <= 1 here, so p is 0 or infinite, or c or s is infinite.
     if p == 0.0 {
-        return if s == 0.0 { c * cel_core(kc, 1.0, 1.0, 1.0) } else { f64::INFINITY.copysign(s) };
+        return if s == 0.0 {
+            c * cel_core(kc, 1.0, 1.0, 1.0)
+        } else {
+            f64::INFINITY.copysign(s)
+        };
     }
     if p.is_infinite() {
         // The integrand vanishes except at φ = 0, where it is bounded: the integral tends to 0.
@@ -131,7 +139,11 @@ impl Lane {
     fn new(kc: f64, p: f64, c: f64, s: f64) -> Lane {
         if p > 0.0 {
             let pp = p.sqrt();
-            Lane { pp, cc: c, ss: s / pp }
+            Lane {
+                pp,
+                cc: c,
+                ss: s / pp,
+            }
         } else {
             // Principal value: Bulirsch's transformation to the positive characteristic
             // (kc² - p) / (1 - p).
@@ -140,14 +152,22 @@ impl Lane {
             let g = 1.0 - p;
             let pp = ((f - p) / g).sqrt();
             let cc = (c - s) / g;
-            Lane { pp, cc, ss: -q / (g * g * pp) + cc * pp }
+            Lane {
+                pp,
+                cc,
+                ss: -q / (g * g * pp) + cc * pp,
+            }
         }
     }
 
     /// A lane for `p > 0` given `sqrt(p)` directly.
     #[inline(always)]
     fn with_sqrt_p(sqrt_p: f64, c: f64, s: f64) -> Lane {
-        Lane { pp: sqrt_p, cc: c, ss: s / sqrt_p }
+        Lane {
+            pp: sqrt_p,
+            cc: c,
+            ss: s / sqrt_p,
+        }
     }
 
     /// One Landen step with AGM values `k` (geometric) and `kk` (their product with the mean).
@@ -216,7 +236,10 @@ pub(crate) fn cel_pair_positive(
     cb: f64,
     sb: f64,
 ) -> (f64, f64) {
-    let mut lanes = [Lane::with_sqrt_p(sqrt_pa, ca, sa), Lane::with_sqrt_p(sqrt_pb, cb, sb)];
+    let mut lanes = [
+        Lane::with_sqrt_p(sqrt_pa, ca, sa),
+        Lane::with_sqrt_p(sqrt_pb, cb, sb),
+    ];
     let em = agm_run(kc, &mut lanes);
     (lanes[0].finish(em), lanes[1].finish(em))
 }
@@ -238,7 +261,11 @@ pub(crate) fn cel_p1_cos2_minus_sin2(
     s: f64,
 ) -> (f64, f64) {
     // Lane a (p = 1, c = 1, s = -1) after the first step, written exactly.
-    let mut a = Lane { pp: 1.0 + kc, cc: 0.0, ss: -2.0 * one_minus_kc };
+    let mut a = Lane {
+        pp: 1.0 + kc,
+        cc: 0.0,
+        ss: -2.0 * one_minus_kc,
+    };
     let mut b = Lane::with_sqrt_p(q, c, s);
     b.step(kc);
     let mut k = kc;
@@ -370,7 +397,9 @@ fn cel_batch_generic(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out: &mut [f64
             lanes(&p[range.clone()]),
             lanes(&c[range.clone()]),
             lanes(&s[range]),
-            chunk.first_chunk_mut().expect("chunks_exact_mut yields BATCH_LANES"),
+            chunk
+                .first_chunk_mut()
+                .expect("chunks_exact_mut yields BATCH_LANES"),
         );
     }
     for (j, o) in out_tail.iter_mut().enumerate() {
@@ -424,8 +453,20 @@ fn cel_chunk(
             || !(c[i].is_finite() && s[i].is_finite());
         irregular[i] = bad;
         let flip = a > 1.0;
-        let k = if bad { 1.0 } else if flip { 1.0 / a } else { a };
-        let pi = if bad { 1.0 } else if flip { 1.0 / p[i] } else { p[i] };
+        let k = if bad {
+            1.0
+        } else if flip {
+            1.0 / a
+        } else {
+            a
+        };
+        let pi = if bad {
+            1.0
+        } else if flip {
+            1.0 / p[i]
+        } else {
+            p[i]
+        };
         let (ci, si) = if flip { (s[i], c[i]) } else { (c[i], s[i]) };
         scale[i] = if flip && !bad { 1.0 / (a * p[i]) } else { 1.0 };
         // Both branches of the prelude, then a select: no data-dependent branch.
@@ -513,8 +554,11 @@ mod tests {
 
     #[test]
     fn reciprocal_modulus_symmetry() {
-        for &(kc, p, c, s) in &[(3.0, 0.4, 1.0, -2.0), (1e10, 2.0, 0.5, 0.25), (7.0, -3.0, 1.0, 1.0)]
-        {
+        for &(kc, p, c, s) in &[
+            (3.0, 0.4, 1.0, -2.0),
+            (1e10, 2.0, 0.5, 0.25),
+            (7.0, -3.0, 1.0, 1.0),
+        ] {
             let direct = cel(kc, p, c, s);
             let mapped = cel(1.0 / kc, 1.0 / p, s, c) / (kc * p);
             assert!(close(direct, mapped, 1e-15), "{kc} {p}");
@@ -542,7 +586,11 @@ mod tests {
         for i in 0..203 {
             let t = i as f64;
             kc.push(10f64.powf(-3.0 + 6.0 * ((t * 0.618).fract())));
-            p.push(if i % 3 == 0 { -(t + 1.0) * 0.37 } else { (t + 1.0) * 0.11 });
+            p.push(if i % 3 == 0 {
+                -(t + 1.0) * 0.37
+            } else {
+                (t + 1.0) * 0.11
+            });
             c.push((t * 0.3).sin());
             s.push((t * 0.7).cos());
         }
