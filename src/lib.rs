@@ -4,7 +4,10 @@
 //! top-level cross-crate tests (`tests/`) and benchmarks (`benches/`) can name one crate:
 //!
 //! - [`magnetics`]: elliptic integrals, the field of cylinders and solenoids, and the axial
-//!   force between coaxial magnets and coils.
+//!   force between coaxial magnets and coils;
+//! - [`suspension`]: the hybrid quarter-car suspension (thesis chapter 4): exact H2 and
+//!   band-limited objectives, NSGA-II, Bode and bump responses.
 #![deny(missing_docs)]
 
 pub use hevis_magnetics as magnetics;
+pub use hevis_suspension as suspension;

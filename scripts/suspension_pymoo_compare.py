@@ -1,0 +1,82 @@
+"""Side-by-side NSGA-II on the thesis's suspension problem (eq 4.18): pymoo against hevis.
+
+Same population (100), generations (200), bounds lb = [4000, 100, 4, 18],
+ub = [30000, 3000, 50, 300] for (k_s, c_s, R_c, k_v), three seeds, exact H2 objectives at
+G_r = 64e-7, V = 26.8224 m/s. hevis's side runs the cargo example `optimize_front`
+(build it first: cargo build --release -p hevis-suspension --example optimize_front).
+Both fronts are scored by pymoo's HV indicator with reference point (2.0, 0.4, 0.0) for
+(ride comfort, road holding, -power); the hevis fronts are also re-evaluated here with scipy's
+Lyapunov solver to check hevis's objective values. Writes tests/data/suspension_pymoo_compare.csv.
+Run from the repository root.
+"""
+import subprocess, sys, time
+import numpy as np
+import scipy.linalg as sl
+from pymoo.algorithms.moo.nsga2 import NSGA2
+from pymoo.core.problem import Problem
+from pymoo.optimize import minimize
+from pymoo.indicators.hv import HV
+
+MS, MU, KT, G = 362.7, 40.0, 182087.0, 9.81
+W = 2 * np.pi * 64e-7 * 26.8224
+REF = np.array([2.0, 0.4, 0.0])
+POP, GEN = 100, 200
+AW = np.array([[0, 1, 0], [0, 0, 1], [-5614.0, -2412.0, -78.92]])
+BW = np.array([0, 0, 1.0])
+CW = np.array([0.02108, 989.0, 80.03])
+
+
+def objectives(ks, cs, rc, kv, alpha=0.0025, ratio=0.3):
+    L, rt, rl = alpha * rc, rc * (1 + ratio), ratio * rc
+    A = np.array([[0, 1, 0, -1, 0], [-ks / MS, -cs / MS, 0, cs / MS, 1 / MS], [0, 0, 0, 1, 0],
+                  [ks / MU, cs / MU, -KT / MU, -cs / MU, -1 / MU], [0, -kv**2 / L, 0, kv**2 / L, -rt / L]])
+    B = np.array([0, 0, -1.0, 0, 0])
+    AA = np.zeros((8, 8)); AA[:5, :5] = A; AA[5:, :5] = np.outer(BW, A[1]); AA[5:, 5:] = AW
+    BB = np.zeros(8); BB[:5] = B
+    P = sl.solve_continuous_lyapunov(AA, -np.outer(BB, BB))
+    f1 = np.sqrt(W * CW @ P[5:, 5:] @ CW)
+    f2 = KT / ((MS + MU) * G) * np.sqrt(W * P[2, 2])
+    power = rl * W * P[4, 4] / kv**2
+    return f1, f2, -power
+
+
+class Suspension(Problem):
+    def __init__(self):
+        super().__init__(n_var=4, n_obj=3, xl=np.array([4000, 100, 4, 18.0]),
+                         xu=np.array([30000, 3000, 50, 300.0]))
+
+    def _evaluate(self, X, out, *args, **kwargs):
+        out["F"] = np.array([objectives(*x) for x in X])
+
+
+hv = HV(ref_point=REF)
+rows = []
+for seed in (1, 2, 3):
+    t = time.perf_counter()
+    res = minimize(Suspension(), NSGA2(pop_size=POP), ("n_gen", GEN), seed=seed, verbose=False)
+    t_pymoo = time.perf_counter() - t
+    front = res.F
+    hv_pymoo = hv(front)
+    path = f"/tmp/hevis_front_{seed}.csv"
+    t = time.perf_counter()
+    out = subprocess.run(["target/release/examples/optimize_front", str(POP), str(GEN), str(seed), path],
+                         check=True, capture_output=True, text=True).stdout.strip()
+    t_hevis_wall = time.perf_counter() - t
+    t_hevis = float(out.split(",")[0])
+    data = np.genfromtxt(path, delimiter=",", names=True)
+    F = np.stack([data["ride_comfort"], data["road_holding"], -data["power_W"]], axis=1)
+    hv_hevis = hv(F)
+    check = np.array([objectives(r["ks"], r["cs"], r["rc"], r["kv"]) for r in data])
+    rel = np.max(np.abs(check / F - 1))
+    rows.append((seed, hv_pymoo, hv_hevis, t_pymoo, t_hevis, t_hevis_wall, rel))
+    print(f"seed {seed}: HV pymoo {hv_pymoo:.5f} hevis {hv_hevis:.5f}; time pymoo {t_pymoo:.2f} s, "
+          f"hevis {t_hevis:.3f} s ({t_hevis_wall:.3f} s with process start); objective check {rel:.1e}",
+          flush=True)
+
+with open("tests/data/suspension_pymoo_compare.csv", "w") as f:
+    f.write("seed,hv_pymoo,hv_hevis,seconds_pymoo,seconds_hevis,seconds_hevis_process,max_rel_objective_diff\n")
+    for r in rows:
+        f.write(",".join(repr(v) for v in r) + "\n")
+med_p = np.median([r[1] for r in rows]); med_h = np.median([r[2] for r in rows])
+tp = np.median([r[3] for r in rows]); th = np.median([r[4] for r in rows])
+print(f"median HV pymoo {med_p:.5f}, hevis {med_h:.5f}; median time pymoo {tp:.2f} s, hevis {th:.3f} s, ratio {tp / th:.0f}x")
