@@ -20,19 +20,19 @@ pub fn lyapunov<const N: usize, const K: usize>(
         let (lo, hi) = if i <= j { (i, j) } else { (j, i) };
         lo * N - lo * (lo + 1) / 2 + hi
     };
-    let mut system = SMatrix::<f64, K, K>::zeros();
-    let mut rhs = SVector::<f64, K>::zeros();
+    let mut system = [[0.0f64; K]; K];
+    let mut rhs = [0.0f64; K];
     for i in 0..N {
         for j in i..N {
             let row = index(i, j);
             for k in 0..N {
-                system[(row, index(k, j))] += a[(i, k)];
-                system[(row, index(i, k))] += a[(j, k)];
+                system[row][index(k, j)] += a[(i, k)];
+                system[row][index(i, k)] += a[(j, k)];
             }
             rhs[row] = -q[(i, j)];
         }
     }
-    let solution = lu_solve(system, rhs)?;
+    let solution = solve_rows(system, rhs)?;
     let mut p = SMatrix::<f64, N, N>::zeros();
     for i in 0..N {
         for j in 0..N {
@@ -51,21 +51,21 @@ pub fn sylvester<const N: usize, const M: usize, const K: usize>(
 ) -> Option<SMatrix<f64, N, M>> {
     debug_assert_eq!(K, N * M);
     let index = |i: usize, j: usize| i * M + j;
-    let mut system = SMatrix::<f64, K, K>::zeros();
-    let mut rhs = SVector::<f64, K>::zeros();
+    let mut system = [[0.0f64; K]; K];
+    let mut rhs = [0.0f64; K];
     for i in 0..N {
         for j in 0..M {
             let row = index(i, j);
             for k in 0..N {
-                system[(row, index(k, j))] += a[(i, k)];
+                system[row][index(k, j)] += a[(i, k)];
             }
             for k in 0..M {
-                system[(row, index(i, k))] += b[(j, k)];
+                system[row][index(i, k)] += b[(j, k)];
             }
             rhs[row] = -q[(i, j)];
         }
     }
-    let solution = lu_solve(system, rhs)?;
+    let solution = solve_rows(system, rhs)?;
     let mut x = SMatrix::<f64, N, M>::zeros();
     for i in 0..N {
         for j in 0..M {
@@ -73,6 +73,51 @@ pub fn sylvester<const N: usize, const M: usize, const K: usize>(
         }
     }
     finite(x)
+}
+
+/// Gaussian elimination with partial pivoting on a row-major stack array (contiguous inner
+/// loops, which the compiler vectorises). `None` for a singular or non-finite system.
+pub fn solve_rows<const K: usize>(mut m: [[f64; K]; K], mut r: [f64; K]) -> Option<[f64; K]> {
+    for col in 0..K {
+        let mut pivot_row = col;
+        let mut pivot = m[col][col].abs();
+        for (row, values) in m.iter().enumerate().skip(col + 1) {
+            let v = values[col].abs();
+            if v > pivot {
+                pivot = v;
+                pivot_row = row;
+            }
+        }
+        if !(pivot > 0.0 && pivot.is_finite()) {
+            return None;
+        }
+        m.swap(col, pivot_row);
+        r.swap(col, pivot_row);
+        let (upper, lower) = m.split_at_mut(col + 1);
+        let pivot_values = &upper[col];
+        let inv = 1.0 / pivot_values[col];
+        for (offset, values) in lower.iter_mut().enumerate() {
+            let factor = values[col] * inv;
+            if factor != 0.0 {
+                for (v, p) in values[col + 1..].iter_mut().zip(&pivot_values[col + 1..]) {
+                    *v -= factor * p;
+                }
+                r[col + 1 + offset] -= factor * r[col];
+            }
+        }
+    }
+    for col in (0..K).rev() {
+        let mut sum = r[col];
+        for k in col + 1..K {
+            sum -= m[col][k] * r[k];
+        }
+        r[col] = sum / m[col][col];
+    }
+    if r.iter().all(|v| v.is_finite()) {
+        Some(r)
+    } else {
+        None
+    }
 }
 
 /// Solves `M x = r` by Gaussian elimination with partial pivoting, in place on stack copies.

@@ -85,22 +85,41 @@ struct Cascade {
     c_w: nalgebra::RowVector3<f64>,
 }
 
+type Filter = (
+    Matrix3<f64>,
+    nalgebra::Vector3<f64>,
+    nalgebra::RowVector3<f64>,
+);
+
+/// The ISO 2631 filter's balanced realization, computed once (it is a constant).
+fn balanced_filter() -> &'static Filter {
+    static FILTER: std::sync::OnceLock<Filter> = std::sync::OnceLock::new();
+    FILTER.get_or_init(|| {
+        let (a, b, c) = weighting_filter();
+        let d = balance(&a);
+        (
+            similarity(&a, &d),
+            b.component_div(&d),
+            c.component_mul(&d.transpose()),
+        )
+    })
+}
+
 fn cascade(car: &QuarterCar) -> Cascade {
     let ss = state_space(car);
     let d_plant = balance(&ss.a);
     let a = similarity(&ss.a, &d_plant);
     let b = ss.b.component_div(&d_plant);
     let c_acceleration = ss.c_acceleration.component_mul(&d_plant.transpose());
-    let (a_w0, b_w0, c_w0) = weighting_filter();
-    let d_w = balance(&a_w0);
+    let (a_w, b_w, c_w) = *balanced_filter();
     Cascade {
         a,
         b,
         c_acceleration,
         d_plant,
-        a_w: similarity(&a_w0, &d_w),
-        b_w: b_w0.component_div(&d_w),
-        c_w: c_w0.component_mul(&d_w.transpose()),
+        a_w,
+        b_w,
+        c_w,
     }
 }
 
