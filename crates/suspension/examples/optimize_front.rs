@@ -52,7 +52,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "rank",
     ])?;
     for ind in result.front() {
-        let car = problem.car(&ind.x);
+        let car = problem.car(&ind.x)?;
         let mut row: Vec<String> = ind.x.iter().map(|v| v.to_string()).collect();
         row.push(car.equivalent_damping().to_string());
         row.push(ind.f[0].to_string());

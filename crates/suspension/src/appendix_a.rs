@@ -32,7 +32,7 @@ fn i_pow(k: usize) -> Complex<f64> {
 
 /// `int_{-inf}^{inf} |N(i w) / D(i w)|^2 dw` for ascending coefficient slices, `D` Hurwitz.
 pub fn squared_integral(numerator: &[f64], denominator: &[f64]) -> Result<f64, SuspensionError> {
-    let n = denominator.len() - 1;
+    let n = denominator.len().saturating_sub(1);
     if n == 0 || numerator.len() > n {
         return Err(SuspensionError::LengthMismatch {
             name: "Appendix A numerator (degree must be below the denominator's)",

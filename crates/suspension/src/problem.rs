@@ -61,15 +61,22 @@ impl SuspensionProblem {
         )
     }
 
-    /// The car for design `x = (k_s, c_s, R_c, k_v)`.
-    pub fn car(&self, x: &[f64]) -> QuarterCar {
-        QuarterCar {
-            spring_stiffness: x[0],
-            hydraulic_damping: x[1],
-            coil_resistance: x[2],
-            machine_constant: x[3],
+    /// The car for design `x = (k_s, c_s, R_c, k_v)` (exactly four values).
+    pub fn car(&self, x: &[f64]) -> Result<QuarterCar, SuspensionError> {
+        let &[k_s, c_s, r_c, k_v] = x else {
+            return Err(SuspensionError::LengthMismatch {
+                name: "suspension design vector (k_s, c_s, R_c, k_v)",
+                expected: 4,
+                got: x.len(),
+            });
+        };
+        Ok(QuarterCar {
+            spring_stiffness: k_s,
+            hydraulic_damping: c_s,
+            coil_resistance: r_c,
+            machine_constant: k_v,
             ..self.base
-        }
+        })
     }
 }
 
@@ -84,7 +91,7 @@ impl Problem for SuspensionProblem {
         &self.upper
     }
     fn evaluate(&self, x: &[f64], f: &mut [f64]) -> Result<(), SuspensionError> {
-        let car = self.car(x);
+        let car = self.car(x)?;
         car.validate()?;
         let unit = unit_variances_band(&car, &self.conditions.band)?;
         let o = unit.objectives(&car, self.conditions.velocity_intensity());

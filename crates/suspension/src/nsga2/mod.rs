@@ -145,6 +145,13 @@ fn validate<P: Problem>(problem: &P, config: &Nsga2Config) -> Result<(), Suspens
             });
         }
     }
+    if problem.n_obj() == 0 {
+        return Err(SuspensionError::BadSetting {
+            name: "number of objectives",
+            requirement: "at least 1",
+            value: 0.0,
+        });
+    }
     if config.population < 4 {
         return Err(SuspensionError::BadSetting {
             name: "population",

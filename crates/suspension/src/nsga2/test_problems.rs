@@ -27,8 +27,9 @@ pub struct ZdtProblem {
 }
 
 impl ZdtProblem {
-    /// ZDT `kind` with `n >= 2` variables.
+    /// ZDT `kind` with `n` variables (at least 2 are used).
     pub fn new(kind: Zdt, n: usize) -> Self {
+        let n = n.max(2);
         Self {
             kind,
             lower: vec![0.0; n],
@@ -71,8 +72,9 @@ pub struct Dtlz2 {
 }
 
 impl Dtlz2 {
-    /// DTLZ2 with `n >= 3` variables.
+    /// DTLZ2 with `n` variables (at least 3 are used).
     pub fn new(n: usize) -> Self {
+        let n = n.max(3);
         Self {
             lower: vec![0.0; n],
             upper: vec![1.0; n],
