@@ -5,6 +5,9 @@
 //!
 //! - [`magnetics`]: elliptic integrals, the field of cylinders and solenoids, and the axial
 //!   force between coaxial magnets and coils.
+//! - [`hydraulics`]: the twin-tube hydraulic damper (thesis section 2.3) and the pneumatic
+//!   spring (section 5.3), with the stiff integrators they need.
 #![deny(missing_docs)]
 
+pub use hevis_hydraulics as hydraulics;
 pub use hevis_magnetics as magnetics;
