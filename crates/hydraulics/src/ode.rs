@@ -346,7 +346,7 @@ impl<const N: usize> Integrator<N> for TrBdf2<N> {
             }
             let matrix = SMatrix::<f64, N, N>::identity() - jac * (d * h);
             stats.factorizations += 1;
-            let Some(lu) = Lu::factor(matrix) else {
+            let Some(mut lu) = Lu::factor(matrix) else {
                 return Err(fail(t, IntegrationFailure::SingularMatrix));
             };
 
@@ -358,7 +358,7 @@ impl<const N: usize> Integrator<N> for TrBdf2<N> {
             let weight = weights(tol, &y, &y);
             let converged_g = newton(
                 system,
-                &lu,
+                &mut lu,
                 t_g,
                 d * h,
                 &base_g,
@@ -380,7 +380,7 @@ impl<const N: usize> Integrator<N> for TrBdf2<N> {
                 let mut f_1 = f_g;
                 let converged_1 = newton(
                     system,
-                    &lu,
+                    &mut lu,
                     t + h,
                     d * h,
                     &base_1,
@@ -458,11 +458,17 @@ impl<const N: usize> Integrator<N> for TrBdf2<N> {
     }
 }
 
-/// Simplified Newton for `z - c f(t, z) = base`, with the factorized `I - c J`.
+/// Newton for `z - c f(t, z) = base`, starting with the factorized `I - c J` of the step.
+///
+/// Orifice flows change their slope by orders of magnitude within a few pascals of `dP = 0`,
+/// so a Jacobian from the start of the step can make the simplified iteration crawl. When the
+/// contraction rate exceeds one half (or the iteration diverges) the Jacobian is re-evaluated at
+/// the current iterate and `lu` re-factorized, at most `MAX_REFRESH` times per stage; the step
+/// is rejected only if that fails too.
 #[allow(clippy::too_many_arguments)]
 fn newton<const N: usize, S: OdeSystem<N>>(
     system: &S,
-    lu: &Lu<N>,
+    lu: &mut Lu<N>,
     t: f64,
     c: f64,
     base: &SVector<f64, N>,
@@ -473,24 +479,47 @@ fn newton<const N: usize, S: OdeSystem<N>>(
     tolerance: f64,
     stats: &mut IntegrationStats,
 ) -> bool {
+    const MAX_REFRESH: usize = 2;
+    let mut refreshes = 0;
     let mut previous = f64::INFINITY;
-    for _ in 0..max_iterations {
-        *fz = system.rhs(t, z);
-        stats.rhs_evaluations += 1;
+    let mut iterations = 0;
+    *fz = system.rhs(t, z);
+    stats.rhs_evaluations += 1;
+    while iterations < max_iterations {
+        iterations += 1;
         stats.newton_iterations += 1;
         if !all_finite(fz) {
             return false;
         }
         let residual = *base + *fz * c - *z;
         let delta = lu.solve(&residual);
-        *z += delta;
         let norm = weighted_rms(&delta, weight);
-        if !norm.is_finite() || (norm > 2.0 * previous && previous.is_finite()) {
+        if !norm.is_finite() {
             return false;
         }
+        let rate = norm / previous;
+        if rate > 0.5 && refreshes < MAX_REFRESH {
+            // Slow or diverging: refresh the Jacobian where the iterate is, and retry from it.
+            refreshes += 1;
+            let jac = system.jacobian(t, z, fz);
+            stats.jacobians += 1;
+            stats.rhs_evaluations += N;
+            stats.factorizations += 1;
+            match Lu::factor(SMatrix::<f64, N, N>::identity() - jac * c) {
+                Some(fresh) => *lu = fresh,
+                None => return false,
+            }
+            previous = f64::INFINITY;
+            iterations = 0;
+            continue;
+        }
+        if rate > 2.0 {
+            return false;
+        }
+        *z += delta;
+        *fz = system.rhs(t, z);
+        stats.rhs_evaluations += 1;
         if norm <= tolerance {
-            *fz = system.rhs(t, z);
-            stats.rhs_evaluations += 1;
             return all_finite(fz);
         }
         previous = norm;

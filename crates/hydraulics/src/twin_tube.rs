@@ -197,7 +197,7 @@ impl Default for TwinTubeParams {
             density: 870.0,
             bulk_modulus: 1.5e9,
             dynamic_viscosity: 0.018,
-            critical_reynolds: 12.0,
+            critical_reynolds: 150.0,
         };
         let piston_diameter = 25.4e-3;
         let rod_diameter = 12.7e-3;
