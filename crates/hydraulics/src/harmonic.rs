@@ -5,7 +5,8 @@
 //! (its [`ForceElement::initial_state`]), for `settle_cycles` cycles to let the start-up transient
 //! decay and then `recorded_cycles` cycles that are sampled. Beside the element's states the
 //! integrated system carries three quadratures per cycle, `int F dt`, `int F cos(wt) dt`,
-//! `int F sin(wt) dt`, which give exactly (to integrator tolerance, not to sampling):
+//! `int F sin(wt) dt` (of `F` less its value at rest, and under the integrator's error control
+//! from the second cycle on), which give to integrator tolerance, not to sampling:
 //!
 //! - the mean force `F_0 = (1/T) int F dt`;
 //! - the first-harmonic force `F^ = (2/T) int F e^{-i w t} dt`, with `F ~ F_0 + Re(F^ e^{iwt})`;
@@ -243,6 +244,7 @@ struct Driven<'a, E: ?Sized, const N: usize> {
     excitation: Harmonic,
     len: usize,
     scale: SVector<f64, N>,
+    rest_force: f64,
 }
 
 impl<E: ForceElement + ?Sized, const N: usize> OdeSystem<N> for Driven<'_, E, N> {
@@ -253,7 +255,7 @@ impl<E: ForceElement + ?Sized, const N: usize> OdeSystem<N> for Driven<'_, E, N>
         let len = self.len;
         self.element
             .state_rates(x, v, &y.as_slice()[..len], &mut out.as_mut_slice()[..len]);
-        let force = self.element.force(x, v, &y.as_slice()[..len]);
+        let force = self.element.force(x, v, &y.as_slice()[..len]) - self.rest_force;
         let phase = self.excitation.angular_frequency() * t;
         out[len] = force;
         out[len + 1] = force * phase.cos();
@@ -296,18 +298,25 @@ pub fn simulate_harmonic<E: ForceElement + ?Sized, const N: usize>(
             f64::INFINITY
         }
     });
-    let tolerances = Tolerances {
+    let mut tolerances = Tolerances {
         relative: rtol,
         absolute,
         max_step: options.max_step_fraction * period,
         max_steps: options.max_steps_per_cycle,
     };
+    let rest_force = element.force(0.0, 0.0, &y.as_slice()[..len]);
     let system = Driven {
         element,
         excitation,
         len,
         scale,
+        rest_force,
     };
+    // The quadratures join the error control once the force's swing is known (after the first
+    // cycle), with an absolute tolerance of rtol x swing x period: a quadrature left out of the
+    // control is only as accurate as the step the states allow, which for slow states is not
+    // enough for the first harmonic.
+    let mut force_swing: f64 = 0.0;
     let total = options.settle_cycles + options.recorded_cycles;
     let samples_len = options.recorded_cycles * options.samples_per_cycle + 1;
     let mut samples = Vec::with_capacity(samples_len);
@@ -325,24 +334,32 @@ pub fn simulate_harmonic<E: ForceElement + ?Sized, const N: usize>(
             y[i] = 0.0;
         }
         times.clear();
-        if k >= options.settle_cycles {
-            let n = options.samples_per_cycle;
-            times.extend((0..n).map(|j| t0 + period * j as f64 / n as f64));
-            if k + 1 == total {
-                times.push(t1);
+        let recording = k >= options.settle_cycles;
+        let n = options.samples_per_cycle;
+        times.extend((0..n).map(|j| t0 + period * j as f64 / n as f64));
+        if k + 1 == total {
+            times.push(t1);
+        }
+        if force_swing > 0.0 {
+            for i in len..N {
+                tolerances.absolute[i] = rtol * force_swing * period;
             }
         }
         let record = |_: usize, t: f64, state: &SVector<f64, N>| {
             let x = excitation.displacement(t);
             let v = excitation.velocity(t);
             let s = &state.as_slice()[..len];
-            samples.push(Sample {
-                time: t,
-                displacement: x,
-                velocity: v,
-                force: element.force(x, v, s),
-            });
-            states.extend_from_slice(s);
+            let force = element.force(x, v, s);
+            force_swing = force_swing.max((force - rest_force).abs());
+            if recording {
+                samples.push(Sample {
+                    time: t,
+                    displacement: x,
+                    velocity: v,
+                    force,
+                });
+                states.extend_from_slice(s);
+            }
         };
         let end = match options.method {
             Method::TrBdf2 => TrBdf2 {
@@ -360,7 +377,7 @@ pub fn simulate_harmonic<E: ForceElement + ?Sized, const N: usize>(
         let (q0, qc, qs) = (y[len], y[len + 1], y[len + 2]);
         let first = Complex::new(qc, -qs) * (2.0 / period);
         cycles.push(CycleSummary {
-            mean_force: q0 / period,
+            mean_force: rest_force + q0 / period,
             first_harmonic_force: first,
             dissipated_energy: -excitation.amplitude() * omega * qc,
         });
