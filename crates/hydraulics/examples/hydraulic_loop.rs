@@ -12,7 +12,10 @@ fn main() -> Result<(), Box<dyn Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let frequency: f64 = args.first().map(|s| s.parse()).transpose()?.unwrap_or(10.0);
     let amplitude_mm: f64 = args.get(1).map(|s| s.parse()).transpose()?.unwrap_or(4.0);
-    let out = args.get(2).cloned().unwrap_or_else(|| "hydraulic_loop.csv".to_string());
+    let out = args
+        .get(2)
+        .cloned()
+        .unwrap_or_else(|| "hydraulic_loop.csv".to_string());
 
     let damper = TwinTubeDamper::new(TwinTubeParams::default())?;
     let excitation = Harmonic::new(amplitude_mm * 1e-3, frequency)?;
@@ -32,14 +35,31 @@ fn main() -> Result<(), Box<dyn Error>> {
     ])?;
     for (i, s) in response.samples.iter().enumerate() {
         let p = response.state(i);
-        let row = [s.time, s.displacement, s.velocity, s.force, p[0], p[1], p[2], p[3]];
+        let row = [
+            s.time,
+            s.displacement,
+            s.velocity,
+            s.force,
+            p[0],
+            p[1],
+            p[2],
+            p[3],
+        ];
         writer.write_record(row.iter().map(|v| v.to_string()))?;
     }
     writer.flush()?;
 
-    println!("equivalent_damping_N_s_per_m {}", response.equivalent_damping());
+    println!(
+        "equivalent_damping_N_s_per_m {}",
+        response.equivalent_damping()
+    );
     let cycles = (options.settle_cycles + options.recorded_cycles) as f64;
-    for (name, method) in [("tr-bdf2", Method::TrBdf2), ("dormand-prince-45", Method::DormandPrince45)] {
+    for (name, method) in [
+        ("bdf", Method::Bdf),
+        ("tr-bdf2", Method::TrBdf2),
+        ("esdirk34", Method::Esdirk34),
+        ("tsit45 (explicit)", Method::Tsit45),
+    ] {
         let start = std::time::Instant::now();
         let r = damper.simulate_harmonic(excitation, &HarmonicOptions { method, ..options })?;
         let elapsed = start.elapsed().as_secs_f64();

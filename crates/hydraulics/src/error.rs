@@ -51,8 +51,11 @@ pub enum HydraulicsError {
 }
 
 /// Why an integrator stopped before the end of its interval.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Error)]
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
 pub enum IntegrationFailure {
+    /// The ODE solver (diffsol) reported an error; its message.
+    #[error("{0}")]
+    Solver(String),
     /// The step size fell below the resolution of the time variable.
     #[error("step size underflow")]
     StepSizeUnderflow,

@@ -16,11 +16,13 @@
 //!   `c_eq = W / (pi w X^2)` (the thesis's energy-per-cycle definition). Only the first harmonic
 //!   of `F` does work on a sinusoidal stroke, so these are exact for nonlinear elements too.
 
-use nalgebra::{Complex, SVector};
+use std::cell::Cell;
+
+use diffsol::{NalgebraLU, NalgebraMat, OdeBuilder, OdeSolverMethod, OdeSolverStopReason};
+use nalgebra::Complex;
 
 use crate::element::ForceElement;
-use crate::error::{positive, HydraulicsError};
-use crate::ode::{DormandPrince45, IntegrationStats, Integrator, OdeSystem, Tolerances, TrBdf2};
+use crate::error::{positive, HydraulicsError, IntegrationFailure};
 
 /// A sinusoidal stroke `x(t) = amplitude sin(2 pi frequency t)`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -64,14 +66,18 @@ impl Harmonic {
     }
 }
 
-/// Which integrator advances the element's states.
+/// Which of diffsol's integrators advances the element's states.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Method {
-    /// TR-BDF2, implicit and L-stable: the choice for the stiff hydraulic damper.
+    /// Variable-order BDF (NDF, after ode15s): the default, fastest on the stiff damper.
     #[default]
+    Bdf,
+    /// TR-BDF2, one-step and L-stable, second order.
     TrBdf2,
-    /// Dormand-Prince 5(4), explicit: the reference for step counts.
-    DormandPrince45,
+    /// ESDIRK34, one-step and L-stable, third order.
+    Esdirk34,
+    /// Tsitouras 5(4), explicit: the reference for step counts on stiff problems.
+    Tsit45,
 }
 
 /// How a harmonic simulation is run.
@@ -86,8 +92,6 @@ pub struct HarmonicOptions {
     /// Relative tolerance of the integrator; each state's absolute tolerance is this times the
     /// element's [`ForceElement::state_scale`].
     pub relative_tolerance: f64,
-    /// Largest step as a fraction of the period (keeps the sampled loop accurate).
-    pub max_step_fraction: f64,
     /// Integrator.
     pub method: Method,
     /// Step budget per cycle.
@@ -101,9 +105,8 @@ impl Default for HarmonicOptions {
             recorded_cycles: 1,
             samples_per_cycle: 200,
             relative_tolerance: 1e-6,
-            max_step_fraction: 1.0 / 32.0,
-            method: Method::TrBdf2,
-            max_steps_per_cycle: 2_000_000,
+            method: Method::Bdf,
+            max_steps_per_cycle: 1_000_000,
         }
     }
 }
@@ -125,7 +128,6 @@ impl HarmonicOptions {
             });
         }
         positive("relative_tolerance", self.relative_tolerance)?;
-        positive("max_step_fraction", self.max_step_fraction)?;
         if self.max_steps_per_cycle == 0 {
             return Err(HydraulicsError::BadParameter {
                 name: "max_steps_per_cycle",
@@ -238,149 +240,281 @@ impl HarmonicResponse {
     }
 }
 
+/// What an integration cost.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct IntegrationStats {
+    /// Accepted steps.
+    pub steps: usize,
+    /// Steps rejected by the error test.
+    pub rejected: usize,
+    /// Newton iterations.
+    pub newton_iterations: usize,
+    /// Newton convergence failures.
+    pub newton_failures: usize,
+    /// Jacobian and LU set-ups.
+    pub jacobian_setups: usize,
+    /// Evaluations of the right-hand side (those of the finite-difference Jacobian included).
+    pub rhs_evaluations: usize,
+}
+
+impl core::ops::AddAssign for IntegrationStats {
+    fn add_assign(&mut self, o: Self) {
+        self.steps += o.steps;
+        self.rejected += o.rejected;
+        self.newton_iterations += o.newton_iterations;
+        self.newton_failures += o.newton_failures;
+        self.jacobian_setups += o.jacobian_setups;
+        self.rhs_evaluations += o.rhs_evaluations;
+    }
+}
+
 /// The element driven by the stroke, with the three force quadratures appended.
-struct Driven<'a, E: ?Sized, const N: usize> {
+struct Driven<'a, E: ?Sized> {
     element: &'a E,
     excitation: Harmonic,
     len: usize,
-    scale: SVector<f64, N>,
     rest_force: f64,
+    scale: Vec<f64>,
+    rhs_calls: Cell<usize>,
 }
 
-impl<E: ForceElement + ?Sized, const N: usize> OdeSystem<N> for Driven<'_, E, N> {
-    fn rhs(&self, t: f64, y: &SVector<f64, N>) -> SVector<f64, N> {
+impl<E: ForceElement + ?Sized> Driven<'_, E> {
+    fn rhs(&self, y: &[f64], t: f64, out: &mut [f64]) {
+        self.rhs_calls.set(self.rhs_calls.get() + 1);
+        let len = self.len;
         let x = self.excitation.displacement(t);
         let v = self.excitation.velocity(t);
-        let mut out = SVector::<f64, N>::zeros();
-        let len = self.len;
-        self.element
-            .state_rates(x, v, &y.as_slice()[..len], &mut out.as_mut_slice()[..len]);
-        let force = self.element.force(x, v, &y.as_slice()[..len]) - self.rest_force;
+        self.element.state_rates(x, v, &y[..len], &mut out[..len]);
+        let force = self.element.force(x, v, &y[..len]) - self.rest_force;
         let phase = self.excitation.angular_frequency() * t;
         out[len] = force;
         out[len + 1] = force * phase.cos();
         out[len + 2] = force * phase.sin();
-        out
     }
 
-    fn typical_magnitude(&self) -> SVector<f64, N> {
-        self.scale
+    /// Forward-difference Jacobian-vector product, the increment scaled by the states' typical
+    /// magnitudes so that pressures (1e5 Pa) and displacements (1e-3 m) are differenced alike.
+    fn jacobian_times(&self, y: &[f64], t: f64, direction: &[f64], out: &mut [f64]) {
+        let n = y.len();
+        let mut dir_norm: f64 = 0.0;
+        let mut y_norm: f64 = 0.0;
+        for i in 0..self.len {
+            dir_norm = dir_norm.max((direction[i] / self.scale[i]).abs());
+            y_norm = y_norm.max((y[i] / self.scale[i]).abs());
+        }
+        if dir_norm == 0.0 {
+            // Nothing depends on the quadratures.
+            out.fill(0.0);
+            return;
+        }
+        let increment = f64::EPSILON.sqrt() * y_norm.max(1.0) / dir_norm;
+        let mut shifted = [0.0; 16];
+        let mut base = [0.0; 16];
+        let mut moved = [0.0; 16];
+        // Elements have at most a handful of states; fall back to the heap beyond 16.
+        if n <= 16 {
+            for i in 0..n {
+                shifted[i] = y[i] + increment * direction[i];
+            }
+            self.rhs(y, t, &mut base[..n]);
+            self.rhs(&shifted[..n], t, &mut moved[..n]);
+            for i in 0..n {
+                out[i] = (moved[i] - base[i]) / increment;
+            }
+        } else {
+            let shifted: Vec<f64> = (0..n).map(|i| y[i] + increment * direction[i]).collect();
+            let mut base = vec![0.0; n];
+            let mut moved = vec![0.0; n];
+            self.rhs(y, t, &mut base);
+            self.rhs(&shifted, t, &mut moved);
+            for i in 0..n {
+                out[i] = (moved[i] - base[i]) / increment;
+            }
+        }
+    }
+}
+
+fn solver_failure(time: f64, error: impl std::fmt::Display) -> HydraulicsError {
+    HydraulicsError::Integration {
+        time,
+        reason: IntegrationFailure::Solver(error.to_string()),
     }
 }
 
 /// Runs `element` through the stroke `excitation` (see the [module documentation](self)).
-///
-/// `N` must be the element's state count plus 3 (the force quadratures); the device types
-/// offer methods that pick it for you.
-pub fn simulate_harmonic<E: ForceElement + ?Sized, const N: usize>(
+pub fn simulate_harmonic<E: ForceElement + ?Sized>(
     element: &E,
     excitation: Harmonic,
     options: &HarmonicOptions,
 ) -> Result<HarmonicResponse, HydraulicsError> {
     options.validate()?;
     let len = element.state_len();
-    if len + 3 != N {
-        return Err(HydraulicsError::Inconsistent(format!(
-            "simulate_harmonic: N = {N} must be the element's {len} states plus 3 quadratures"
-        )));
-    }
-    let mut scale = SVector::<f64, N>::from_element(1.0);
-    element.state_scale(&mut scale.as_mut_slice()[..len]);
-    let mut y = SVector::<f64, N>::zeros();
-    element.initial_state(&mut y.as_mut_slice()[..len]);
-
-    let period = excitation.period();
-    let rtol = options.relative_tolerance;
-    let absolute = SVector::<f64, N>::from_fn(|i, _| {
-        if i < len {
-            rtol * scale[i]
-        } else {
-            f64::INFINITY
+    let n = len + 3;
+    let mut scale = vec![1.0; len];
+    element.state_scale(&mut scale);
+    for (i, &s) in scale.iter().enumerate() {
+        if !(s.is_finite() && s > 0.0) {
+            return Err(HydraulicsError::Inconsistent(format!(
+                "state_scale[{i}] = {s} must be positive"
+            )));
         }
-    });
-    let mut tolerances = Tolerances {
-        relative: rtol,
-        absolute,
-        max_step: options.max_step_fraction * period,
-        max_steps: options.max_steps_per_cycle,
-    };
-    let rest_force = element.force(0.0, 0.0, &y.as_slice()[..len]);
-    let system = Driven {
+    }
+    let mut state = vec![0.0; n];
+    element.initial_state(&mut state[..len]);
+    let rest_force = element.force(0.0, 0.0, &state[..len]);
+    let driven = Driven {
         element,
         excitation,
         len,
-        scale,
         rest_force,
+        scale: scale.clone(),
+        rhs_calls: Cell::new(0),
     };
-    // The quadratures join the error control once the force's swing is known (after the first
-    // cycle), with an absolute tolerance of rtol x swing x period: a quadrature left out of the
-    // control is only as accurate as the step the states allow, which for slow states is not
-    // enough for the first harmonic.
-    let mut force_swing: f64 = 0.0;
+
+    let period = excitation.period();
+    let rtol = options.relative_tolerance;
     let total = options.settle_cycles + options.recorded_cycles;
     let samples_len = options.recorded_cycles * options.samples_per_cycle + 1;
     let mut samples = Vec::with_capacity(samples_len);
     let mut states = Vec::with_capacity(samples_len * len);
     let mut cycles = Vec::with_capacity(total);
     let mut stats = IntegrationStats::default();
-    let mut step: Option<f64> = None;
-    let mut times = Vec::with_capacity(options.samples_per_cycle + 1);
     let omega = excitation.angular_frequency();
+    let mut force_swing: f64 = 0.0;
+    let mut quadrature_start = [0.0; 3];
 
-    for k in 0..total {
-        let t0 = k as f64 * period;
-        let t1 = (k + 1) as f64 * period;
-        for i in len..N {
-            y[i] = 0.0;
+    // Two phases: the first cycle leaves the quadratures out of the error control (their scale
+    // is not known yet; it measures the force's swing), the rest controls them with an absolute
+    // tolerance of rtol x swing x period. A quadrature left out of the control is only as
+    // accurate as the step the states allow, which for a slow element is not enough.
+    let phases: [(usize, usize); 2] = [(0, 1.min(total)), (1.min(total), total)];
+    for (first_cycle, end_cycle) in phases {
+        if first_cycle >= end_cycle {
+            continue;
         }
-        times.clear();
-        let recording = k >= options.settle_cycles;
-        let n = options.samples_per_cycle;
-        times.extend((0..n).map(|j| t0 + period * j as f64 / n as f64));
-        if k + 1 == total {
-            times.push(t1);
-        }
-        if force_swing > 0.0 {
-            for i in len..N {
-                tolerances.absolute[i] = rtol * force_swing * period;
-            }
-        }
-        let record = |_: usize, t: f64, state: &SVector<f64, N>| {
-            let x = excitation.displacement(t);
-            let v = excitation.velocity(t);
-            let s = &state.as_slice()[..len];
-            let force = element.force(x, v, s);
-            force_swing = force_swing.max((force - rest_force).abs());
-            if recording {
-                samples.push(Sample {
-                    time: t,
-                    displacement: x,
-                    velocity: v,
-                    force,
-                });
-                states.extend_from_slice(s);
-            }
+        let quadrature_atol = if force_swing > 0.0 {
+            rtol * force_swing * period
+        } else {
+            1e300
         };
-        let end = match options.method {
-            Method::TrBdf2 => TrBdf2 {
-                tolerances: tolerances.clone(),
-            }
-            .integrate(&system, t0, y, t1, step, &times, record)?,
-            Method::DormandPrince45 => DormandPrince45 {
-                tolerances: tolerances.clone(),
-            }
-            .integrate(&system, t0, y, t1, step, &times, record)?,
-        };
-        y = end.state;
-        step = Some(end.next_step);
-        stats += end.stats;
-        let (q0, qc, qs) = (y[len], y[len + 1], y[len + 2]);
-        let first = Complex::new(qc, -qs) * (2.0 / period);
-        cycles.push(CycleSummary {
-            mean_force: rest_force + q0 / period,
-            first_harmonic_force: first,
-            dissipated_energy: -excitation.amplitude() * omega * qc,
-        });
+        let atol: Vec<f64> = (0..n)
+            .map(|i| {
+                if i < len {
+                    rtol * scale[i]
+                } else {
+                    quadrature_atol
+                }
+            })
+            .collect();
+        let t_start = first_cycle as f64 * period;
+        let init = state.clone();
+        let d = &driven;
+        let mut problem = OdeBuilder::<NalgebraMat<f64>>::new()
+            .t0(t_start)
+            .rtol(rtol)
+            .atol(atol)
+            .rhs_implicit(
+                move |y: &[f64], _p: &[f64], t: f64, out: &mut [f64]| d.rhs(y, t, out),
+                move |y: &[f64], _p: &[f64], t: f64, v: &[f64], out: &mut [f64]| {
+                    d.jacobian_times(y, t, v, out)
+                },
+            )
+            .init(
+                move |_p: &[f64], _t: f64, y: &mut [f64]| y.copy_from_slice(&init),
+                n,
+            )
+            .build()
+            .map_err(|e| solver_failure(t_start, e))?;
+        problem.ode_options.max_number_timesteps = options
+            .max_steps_per_cycle
+            .saturating_mul(end_cycle - first_cycle);
+        let calls_before = driven.rhs_calls.get();
+
+        macro_rules! run_phase {
+            ($solver:expr) => {{
+                let mut solver = $solver.map_err(|e| solver_failure(t_start, e))?;
+                for k in first_cycle..end_cycle {
+                    let t0 = k as f64 * period;
+                    let t1 = (k + 1) as f64 * period;
+                    let recording = k >= options.settle_cycles;
+                    let n_samples = options.samples_per_cycle;
+                    let last_sample = if k + 1 == total {
+                        n_samples
+                    } else {
+                        n_samples - 1
+                    };
+                    let mut next = 0usize;
+                    solver
+                        .set_stop_time(t1)
+                        .map_err(|e| solver_failure(t0, e))?;
+                    loop {
+                        let reason = solver
+                            .step()
+                            .map_err(|e| solver_failure(solver.state().t, e))?;
+                        let reached = matches!(reason, OdeSolverStopReason::TstopReached);
+                        let t_now = if reached { t1 } else { solver.state().t };
+                        while next <= last_sample {
+                            let t_sample = t0 + period * next as f64 / n_samples as f64;
+                            if t_sample > t_now {
+                                break;
+                            }
+                            let y = solver
+                                .interpolate(t_sample)
+                                .map_err(|e| solver_failure(t_sample, e))?;
+                            let s: Vec<f64> = (0..len).map(|i| y[i]).collect();
+                            let x = excitation.displacement(t_sample);
+                            let v = excitation.velocity(t_sample);
+                            let force = element.force(x, v, &s);
+                            force_swing = force_swing.max((force - rest_force).abs());
+                            if recording {
+                                samples.push(Sample {
+                                    time: t_sample,
+                                    displacement: x,
+                                    velocity: v,
+                                    force,
+                                });
+                                states.extend_from_slice(&s);
+                            }
+                            next += 1;
+                        }
+                        if reached {
+                            break;
+                        }
+                    }
+                    let y = solver.state().y;
+                    for i in 0..n {
+                        state[i] = y[i];
+                    }
+                    let q = [
+                        state[len] - quadrature_start[0],
+                        state[len + 1] - quadrature_start[1],
+                        state[len + 2] - quadrature_start[2],
+                    ];
+                    quadrature_start = [state[len], state[len + 1], state[len + 2]];
+                    cycles.push(CycleSummary {
+                        mean_force: rest_force + q[0] / period,
+                        first_harmonic_force: Complex::new(q[1], -q[2]) * (2.0 / period),
+                        dissipated_energy: -excitation.amplitude() * omega * q[1],
+                    });
+                }
+                let st = solver.get_statistics();
+                stats += IntegrationStats {
+                    steps: st.number_of_steps,
+                    rejected: st.number_of_error_test_failures,
+                    newton_iterations: st.number_of_nonlinear_solver_iterations,
+                    newton_failures: st.number_of_nonlinear_solver_fails,
+                    jacobian_setups: st.number_of_linear_solver_setups,
+                    rhs_evaluations: 0,
+                };
+            }};
+        }
+        match options.method {
+            Method::Bdf => run_phase!(problem.bdf::<NalgebraLU<f64>>()),
+            Method::TrBdf2 => run_phase!(problem.tr_bdf2::<NalgebraLU<f64>>()),
+            Method::Esdirk34 => run_phase!(problem.esdirk34::<NalgebraLU<f64>>()),
+            Method::Tsit45 => run_phase!(problem.tsit45()),
+        }
+        stats.rhs_evaluations += driven.rhs_calls.get() - calls_before;
     }
     Ok(HarmonicResponse {
         excitation,

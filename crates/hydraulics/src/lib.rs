@@ -5,13 +5,11 @@
 //!
 //! - [`flow`]: pure kernels: oil density (eq 2.34), orifice flow with a laminar transition
 //!   (eq 2.32 fixed), pressure-opened valve area (eq 2.35 fixed), Hagen-Poiseuille leakage;
-//! - [`ode`]: fixed-size integrators behind the [`ode::Integrator`] trait: TR-BDF2 (implicit,
-//!   for the stiff damper) and Dormand-Prince 5(4) (explicit, for comparison);
 //! - [`element`]: the [`ForceElement`] port (displacement and velocity in, force out, internal
 //!   states) through which the hybrid damper (eq 1.1) and the isolator (eqs 1.2-1.4) will use
 //!   these models;
-//! - [`harmonic`]: sinusoidal-stroke simulation of any element: loops, equivalent damping,
-//!   dynamic stiffness;
+//! - [`harmonic`]: sinusoidal-stroke simulation of any element on diffsol's stiff integrators
+//!   (BDF by default): loops, equivalent damping, dynamic stiffness;
 //! - [`twin_tube`]: the damper, eqs 2.22-2.35 with the ERRATA.md fixes;
 //! - [`pneumatic`]: the Nishimura pneumatic spring (eqs 5.24-5.25), its closed-form dynamic
 //!   stiffness, and the nonlinear polytropic model it linearises.
@@ -24,7 +22,6 @@ pub mod element;
 pub mod error;
 pub mod flow;
 pub mod harmonic;
-pub mod ode;
 pub mod pneumatic;
 pub mod twin_tube;
 

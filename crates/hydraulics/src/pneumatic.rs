@@ -250,7 +250,7 @@ impl NishimuraSpring {
         excitation: Harmonic,
         options: &HarmonicOptions,
     ) -> Result<HarmonicResponse, HydraulicsError> {
-        simulate_harmonic::<_, 4>(self, excitation, options)
+        simulate_harmonic(self, excitation, options)
     }
 }
 
@@ -326,7 +326,7 @@ impl PolytropicAirSpring {
                 self.params.spring_volume
             )));
         }
-        simulate_harmonic::<_, 5>(self, excitation, options)
+        simulate_harmonic(self, excitation, options)
     }
 }
 

@@ -62,7 +62,7 @@
 //! [`HydraulicsError::Cavitation`] rather than numbers without meaning. Stroke limits (a chamber
 //! or the gas volume swept to zero) are checked before a run. The system is stiff: the chamber
 //! C behind the wide reservoir passage relaxes 1e5-1e6 times faster than a 10 Hz stroke, so use
-//! the implicit integrator ([`crate::harmonic::Method::TrBdf2`]).
+//! an implicit integrator ([`crate::harmonic::Method::Bdf`], the default).
 
 use core::f64::consts::PI;
 
@@ -560,28 +560,34 @@ impl TwinTubeDamper {
 
     /// Volume flows of every path at the given chamber pressures.
     pub fn flows(&self, pressures: &[f64]) -> Flows {
+        let rho = [
+            self.density(pressures[state_index::B]),
+            self.density(pressures[state_index::C]),
+            self.density(pressures[state_index::D]),
+            self.density(pressures[state_index::E]),
+        ];
+        self.flows_with(pressures, &rho)
+    }
+
+    /// [`Self::flows`] with the chamber densities already known; eq 2.33's upwind density is the
+    /// larger of the two, because eq 2.34 increases with pressure.
+    fn flows_with(&self, pressures: &[f64], rho: &[f64; 4]) -> Flows {
+        use state_index::{B, C, D, E};
         let p = &self.params;
-        let (pb, pc, pd, pe) = (
-            pressures[state_index::B],
-            pressures[state_index::C],
-            pressures[state_index::D],
-            pressures[state_index::E],
-        );
-        let rho_de = self.density(pd.max(pe));
-        let rho_dc = self.density(pd.max(pc));
-        let rho_cb = self.density(pc.max(pb));
+        let (pb, pc, pd, pe) = (pressures[B], pressures[C], pressures[D], pressures[E]);
+        let rho_de = rho[D].max(rho[E]);
+        let rho_dc = rho[D].max(rho[C]);
+        let rho_cb = rho[C].max(rho[B]);
         let dp_de = pd - pe;
         let dp_dc = pd - pc;
 
-        let compression_valve = self.one_way(&p.compression_valve, rho_dc, dp_dc);
-        let intake_valve = self.one_way(&p.intake_valve, rho_dc, -dp_dc);
         let ev = &p.external_valve;
         let passes = match ev.direction {
             ValveDirection::Both => true,
             ValveDirection::CompressionOnly => dp_dc > 0.0,
             ValveDirection::IntakeOnly => dp_dc < 0.0,
         };
-        let external_valve = if passes {
+        let external_valve = if passes && ev.opening > 0.0 {
             let area = ev.opening * ev.max_area;
             let o = Orifice {
                 discharge_coefficient: ev.discharge_coefficient,
@@ -596,8 +602,8 @@ impl TwinTubeDamper {
             piston_leakage: p.piston_leakage * dp_de,
             piston_rebound_valve: self.one_way(&p.piston_rebound_valve, rho_de, -dp_de),
             piston_compression_valve: self.one_way(&p.piston_compression_valve, rho_de, dp_de),
-            compression_valve,
-            intake_valve,
+            compression_valve: self.one_way(&p.compression_valve, rho_dc, dp_dc),
+            intake_valve: self.one_way(&p.intake_valve, rho_dc, -dp_dc),
             base_leakage: p.base_leakage * dp_dc,
             external_valve,
             reservoir_passage: self.orifice(
@@ -611,35 +617,33 @@ impl TwinTubeDamper {
 
     /// Time derivatives of the chamber pressures at displacement `x` and velocity `v`.
     pub fn pressure_rates(&self, x: f64, v: f64, pressures: &[f64], rates: &mut [f64]) {
+        use state_index::{B, C, D, E};
         let p = &self.params;
         let k = p.oil.bulk_modulus;
-        let (pb, pc, pd, pe) = (
-            pressures[state_index::B],
-            pressures[state_index::C],
-            pressures[state_index::D],
-            pressures[state_index::E],
-        );
-        let f = self.flows(pressures);
-        let m_de = self.density(pd.max(pe))
+        let pb = pressures[B];
+        let rho = [
+            self.density(pb),
+            self.density(pressures[C]),
+            self.density(pressures[D]),
+            self.density(pressures[E]),
+        ];
+        let f = self.flows_with(pressures, &rho);
+        let m_de = rho[D].max(rho[E])
             * (f.piston_orifice + f.piston_leakage + f.piston_compression_valve
                 - f.piston_rebound_valve);
-        let m_dc = self.density(pd.max(pc))
+        let m_dc = rho[D].max(rho[C])
             * (f.compression_valve - f.intake_valve + f.base_leakage + f.external_valve);
-        let m_cb = self.density(pc.max(pb)) * f.reservoir_passage;
+        let m_cb = rho[C].max(rho[B]) * f.reservoir_passage;
         let v_gas = self.gas_volume(pb);
-        let vol = self.volumes(x, pb);
-        let (rho_b, rho_c, rho_d, rho_e) = (
-            self.density(pb),
-            self.density(pc),
-            self.density(pd),
-            self.density(pe),
-        );
+        let v_b = p.reservoir_upper_volume - v_gas;
+        let v_d = p.compression_chamber_volume + self.piston_area * x;
+        let v_e = p.extension_chamber_volume - self.annulus_area * x;
         let dv_d = self.piston_area * v;
         let dv_e = -self.annulus_area * v;
-        rates[state_index::E] = k / (rho_e * vol[3]) * (m_de - rho_e * dv_e);
-        rates[state_index::D] = k / (rho_d * vol[2]) * (-m_de - m_dc - rho_d * dv_d);
-        rates[state_index::C] = k / (rho_c * vol[1]) * (m_dc - m_cb);
-        rates[state_index::B] = m_cb / (rho_b * (vol[0] / k + v_gas / (p.polytropic_index * pb)));
+        rates[E] = k / (rho[E] * v_e) * (m_de - rho[E] * dv_e);
+        rates[D] = k / (rho[D] * v_d) * (-m_de - m_dc - rho[D] * dv_d);
+        rates[C] = k / (rho[C] * p.reservoir_lower_volume) * (m_dc - m_cb);
+        rates[B] = m_cb / (rho[B] * (v_b / k + v_gas / (p.polytropic_index * pb)));
     }
 
     /// Checks that a stroke of `amplitude` (m) keeps every chamber and the gas volume open.
@@ -683,7 +687,7 @@ impl TwinTubeDamper {
         options: &HarmonicOptions,
     ) -> Result<HarmonicResponse, HydraulicsError> {
         self.check_stroke(excitation.amplitude())?;
-        let response = simulate_harmonic::<_, 7>(self, excitation, options)?;
+        let response = simulate_harmonic(self, excitation, options)?;
         for (i, sample) in response.samples.iter().enumerate() {
             for (j, &pressure) in response.state(i).iter().enumerate() {
                 if !(pressure > 0.0) {

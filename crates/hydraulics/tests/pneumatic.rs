@@ -36,6 +36,10 @@ fn nishimura_time_domain_matches_closed_form_stiffness() {
             .unwrap();
         let expected = coefficients.dynamic_stiffness(ex.angular_frequency());
         let err = relative_error(r.dynamic_stiffness(), expected);
+        eprintln!(
+            "nishimura {frequency} Hz: K = {expected:.6e}, relative error {err:.2e}, steps {}",
+            r.stats.steps
+        );
         assert!(
             err < 1e-6,
             "{frequency} Hz: {} vs {expected}: {err}",
@@ -63,6 +67,10 @@ fn polytropic_model_linearises_to_nishimura() {
             .unwrap();
         let expected = coefficients.dynamic_stiffness(ex.angular_frequency());
         let err = relative_error(r.dynamic_stiffness(), expected);
+        eprintln!(
+            "polytropic {frequency} Hz: relative error {err:.2e}, steps {}",
+            r.stats.steps
+        );
         assert!(
             err < 1e-6,
             "{frequency} Hz: {} vs {expected}: {err}",

@@ -74,6 +74,10 @@ fn laminar_limit_is_exact_closed_form() {
             .simulate_harmonic(Harmonic::new(amplitude, frequency).unwrap(), &options)
             .unwrap();
         let c = r.equivalent_damping();
+        eprintln!(
+            "laminar {amplitude} m {frequency} Hz: {c} vs {expected}: {:.2e}",
+            c / expected - 1.0
+        );
         assert!(
             (c / expected - 1.0).abs() < 1e-5,
             "{amplitude} m {frequency} Hz: {c} vs {expected}"
@@ -121,9 +125,10 @@ fn oil_mass_is_conserved() {
     for (i, s) in r.samples.iter().enumerate() {
         worst = worst.max((damper.oil_mass(s.displacement, r.state(i)) / mass0 - 1.0).abs());
     }
-    // The mass-conserving form keeps the total to integration accuracy: the drift shrinks with
-    // the tolerance (2.5e-7 at rtol 1e-8, 1.2e-8 at 1e-10), as an error of the method must.
-    assert!(worst < 5e-8, "{worst}");
+    // The mass-conserving form keeps the total to integration accuracy (measured 4e-11 at
+    // rtol 1e-10 with BDF).
+    eprintln!("oil mass drift {worst:.2e}");
+    assert!(worst < 1e-9, "{worst}");
 }
 
 #[test]
@@ -162,12 +167,16 @@ fn explicit_and_implicit_agree_and_explicit_needs_many_more_steps() {
         .simulate_harmonic(
             ex,
             &HarmonicOptions {
-                method: Method::DormandPrince45,
+                method: Method::Tsit45,
                 ..base
             },
         )
         .unwrap();
     let (ci, ce) = (implicit.equivalent_damping(), explicit.equivalent_damping());
+    eprintln!(
+        "implicit {ci} ({:?}) explicit {ce} ({:?})",
+        implicit.stats, explicit.stats
+    );
     assert!((ci / ce - 1.0).abs() < 1e-4, "{ci} vs {ce}");
     assert!(
         explicit.stats.steps > 20 * implicit.stats.steps,

@@ -1,4 +1,5 @@
-//! Small fixed-size ODE integrators: TR-BDF2 (implicit, L-stable) and Dormand-Prince 5(4)
+//! The hand-written integrators hevis-hydraulics was first built on, kept here only so the
+//! evaluation against diffsol can be rerun (see main.rs). Small fixed-size ODE integrators: TR-BDF2 (implicit, L-stable) and Dormand-Prince 5(4)
 //! (explicit), behind one [`Integrator`] trait.
 //!
 //! # What is implemented
@@ -36,7 +37,23 @@
 
 use nalgebra::{SMatrix, SVector};
 
-use crate::error::{HydraulicsError, IntegrationFailure};
+/// Why the hand-written integrator stopped (the evaluation copy's own error type).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum IntegrationFailure {
+    StepSizeUnderflow,
+    TooManySteps,
+    NonFinite,
+    SingularMatrix,
+}
+
+/// The failure and where it happened.
+#[derive(Debug, Clone, PartialEq)]
+pub enum HydraulicsError {
+    Integration {
+        time: f64,
+        reason: IntegrationFailure,
+    },
+}
 
 /// A first-order system `dy/dt = f(t, y)` of fixed dimension `N`.
 pub trait OdeSystem<const N: usize> {
@@ -325,6 +342,8 @@ impl<const N: usize> Integrator<N> for TrBdf2<N> {
                 stats,
             });
         }
+        // The last accepted step, whose Hermite cubic extrapolated forward predicts the stages.
+        let mut previous: Option<(f64, f64, SVector<f64, N>, SVector<f64, N>)> = None;
         let mut h = initial_step.unwrap_or_else(|| starting_step(tol, &y, &f, span, 2.0));
         h = h.min(tol.max_step);
         let mut jac = system.jacobian(t, &y, &f);
@@ -353,12 +372,21 @@ impl<const N: usize> Integrator<N> for TrBdf2<N> {
             // Stage 1: trapezoid to t + gamma h.
             let t_g = t + gamma * h;
             let base_g = y + f * (d * h);
-            let mut z_g = y + f * (gamma * h);
+            let predict = |t_target: f64, fallback: SVector<f64, N>| match &previous {
+                Some((t_prev, h_prev, y_prev, f_prev)) => {
+                    hermite(*t_prev, *h_prev, y_prev, f_prev, &y, &f, t_target)
+                }
+                None => fallback,
+            };
+            let mut z_g = predict(t_g, y + f * (gamma * h));
             let mut f_g = f;
             let weight = weights(tol, &y, &y);
+            let mut slowest_rate: f64 = 0.0;
             let converged_g = newton(
                 system,
                 &mut lu,
+                &mut jac,
+                &mut jac_fresh,
                 t_g,
                 d * h,
                 &base_g,
@@ -368,6 +396,7 @@ impl<const N: usize> Integrator<N> for TrBdf2<N> {
                 MAX_NEWTON,
                 NEWTON_TOL,
                 &mut stats,
+                &mut slowest_rate,
             );
             let mut accepted = false;
             let mut y_new = y;
@@ -376,11 +405,13 @@ impl<const N: usize> Integrator<N> for TrBdf2<N> {
             if converged_g {
                 // Stage 2: BDF2 to t + h.
                 let base_1 = y + (f + f_g) * (w * h);
-                let mut z_1 = y + (z_g - y) / gamma;
+                let mut z_1 = predict(t + h, y + (z_g - y) / gamma);
                 let mut f_1 = f_g;
                 let converged_1 = newton(
                     system,
                     &mut lu,
+                    &mut jac,
+                    &mut jac_fresh,
                     t + h,
                     d * h,
                     &base_1,
@@ -390,6 +421,7 @@ impl<const N: usize> Integrator<N> for TrBdf2<N> {
                     MAX_NEWTON,
                     NEWTON_TOL,
                     &mut stats,
+                    &mut slowest_rate,
                 );
                 if converged_1 {
                     let raw = (f * e0 + f_g * e1 + f_1 * e2) * h;
@@ -418,6 +450,7 @@ impl<const N: usize> Integrator<N> for TrBdf2<N> {
                     last,
                     &mut output,
                 );
+                previous = Some((t, h, y, f));
                 t = if last { t_end } else { t + h };
                 y = y_new;
                 f = f_new;
@@ -435,23 +468,30 @@ impl<const N: usize> Integrator<N> for TrBdf2<N> {
                     });
                 }
                 h = proposed;
-                jac = system.jacobian(t, &y, &f);
-                stats.jacobians += 1;
-                stats.rhs_evaluations += N;
-                jac_fresh = true;
+                // The Jacobian is kept across steps while Newton contracts fast (Hairer and
+                // Wanner's RADAU5 rule); Newton also refreshes it when it converges slowly.
+                if slowest_rate > 0.1 {
+                    jac = system.jacobian(t, &y, &f);
+                    stats.jacobians += 1;
+                    stats.rhs_evaluations += N;
+                    jac_fresh = true;
+                } else {
+                    jac_fresh = false;
+                }
             } else {
                 stats.rejected += 1;
                 if error_norm.is_finite() {
                     h *= (SAFETY * error_norm.powf(-1.0 / 3.0)).clamp(MIN_SHRINK, 1.0);
                 } else {
-                    // Newton failed: shrink hard and refresh the Jacobian if it was stale.
+                    // Newton failed: shrink hard.
                     h *= 0.25;
-                    if !jac_fresh {
-                        jac = system.jacobian(t, &y, &f);
-                        stats.jacobians += 1;
-                        stats.rhs_evaluations += N;
-                        jac_fresh = true;
-                    }
+                }
+                // A stale Jacobian also spoils the filtered error estimate: refresh it.
+                if !jac_fresh {
+                    jac = system.jacobian(t, &y, &f);
+                    stats.jacobians += 1;
+                    stats.rhs_evaluations += N;
+                    jac_fresh = true;
                 }
             }
         }
@@ -469,6 +509,8 @@ impl<const N: usize> Integrator<N> for TrBdf2<N> {
 fn newton<const N: usize, S: OdeSystem<N>>(
     system: &S,
     lu: &mut Lu<N>,
+    jac: &mut SMatrix<f64, N, N>,
+    jac_fresh: &mut bool,
     t: f64,
     c: f64,
     base: &SVector<f64, N>,
@@ -478,6 +520,7 @@ fn newton<const N: usize, S: OdeSystem<N>>(
     max_iterations: usize,
     tolerance: f64,
     stats: &mut IntegrationStats,
+    slowest_rate: &mut f64,
 ) -> bool {
     const MAX_REFRESH: usize = 2;
     let mut refreshes = 0;
@@ -501,11 +544,12 @@ fn newton<const N: usize, S: OdeSystem<N>>(
         if rate > 0.5 && refreshes < MAX_REFRESH {
             // Slow or diverging: refresh the Jacobian where the iterate is, and retry from it.
             refreshes += 1;
-            let jac = system.jacobian(t, z, fz);
+            *jac = system.jacobian(t, z, fz);
+            *jac_fresh = true;
             stats.jacobians += 1;
             stats.rhs_evaluations += N;
             stats.factorizations += 1;
-            match Lu::factor(SMatrix::<f64, N, N>::identity() - jac * c) {
+            match Lu::factor(SMatrix::<f64, N, N>::identity() - *jac * c) {
                 Some(fresh) => *lu = fresh,
                 None => return false,
             }
@@ -513,8 +557,11 @@ fn newton<const N: usize, S: OdeSystem<N>>(
             iterations = 0;
             continue;
         }
-        if rate > 2.0 {
+        if rate >= 1.0 {
             return false;
+        }
+        if rate.is_finite() {
+            *slowest_rate = slowest_rate.max(rate);
         }
         *z += delta;
         *fz = system.rhs(t, z);
