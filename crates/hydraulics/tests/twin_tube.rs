@@ -256,3 +256,59 @@ fn bad_parameters_are_named() {
     assert!(Harmonic::new(4e-3, -1.0).is_err());
     assert!(Harmonic::new(f64::NAN, 1.0).is_err());
 }
+
+/// The damper against an independent implementation of the same equations in Python,
+/// integrated by scipy's Radau IIA at rtol 1e-10 (scripts/reference_twin_tube.py).
+#[test]
+fn matches_scipy_peer() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../tests/data/twin_tube_scipy.csv"
+    );
+    let mut reader = csv::Reader::from_path(path).expect("reference data");
+    let mut count = 0;
+    for row in reader.records() {
+        let row = row.expect("row");
+        let case = &row[0];
+        let frequency: f64 = row[1].parse().unwrap();
+        let amplitude: f64 = row[2].parse().unwrap();
+        let c_ref: f64 = row[3].parse().unwrap();
+        let mean_ref: f64 = row[4].parse().unwrap();
+        let mut p = TwinTubeParams::default();
+        match case {
+            "default" => {}
+            "external_valve_both_open" => {
+                p.external_valve.direction = ValveDirection::Both;
+                p.external_valve.opening = 1.0;
+            }
+            "gas_pressure_2e5" => p.gas_pressure = 2.0e5,
+            other => panic!("unknown case {other}"),
+        }
+        let damper = TwinTubeDamper::new(p).unwrap();
+        let options = HarmonicOptions {
+            settle_cycles: 3,
+            relative_tolerance: 1e-9,
+            ..Default::default()
+        };
+        let r = damper
+            .simulate_harmonic(Harmonic::new(amplitude, frequency).unwrap(), &options)
+            .unwrap();
+        let c = r.equivalent_damping();
+        eprintln!(
+            "scipy {case} {frequency} Hz: c_eq {c} vs {c_ref} ({:.1e}), mean force {} vs {mean_ref}",
+            c / c_ref - 1.0,
+            r.mean_force()
+        );
+        assert!(
+            (c / c_ref - 1.0).abs() < 1e-5,
+            "{case} {frequency}: {c} vs {c_ref}"
+        );
+        assert!(
+            (r.mean_force() - mean_ref).abs() < 1e-3,
+            "{case} {frequency}: mean {} vs {mean_ref}",
+            r.mean_force()
+        );
+        count += 1;
+    }
+    assert_eq!(count, 5);
+}
