@@ -106,7 +106,7 @@ def force(p, P):
     return P[2] * p["ap"] - P[3] * p["ae"] - P_AT * p["ar"]
 
 
-def run(p, freq, amp, cycles=4):
+def run(p, freq, amp, cycles=4, rtol=1e-10):
     w = 2 * math.pi * freq
     T = 1.0 / freq
 
@@ -118,13 +118,13 @@ def run(p, freq, amp, cycles=4):
         return dy + [-F * v, F]
 
     y = np.array([p["pa0"]] * 4 + [0.0, 0.0])
-    atol = np.array([1e-10 * p["pa0"]] * 4 + [1e-8, 1e-8])
+    atol = np.array([rtol * p["pa0"]] * 4 + [1e-8, 1e-8])
     for k in range(cycles):
         y[4:] = 0.0
         # The quadrature columns of the Jacobian are zero, so scipy's difference-step
         # adaptation grows their step without bound; the overflow it warns about is harmless.
         with np.errstate(over="ignore"):
-            sol = solve_ivp(f, (k * T, (k + 1) * T), y, method="Radau", rtol=1e-10, atol=atol)
+            sol = solve_ivp(f, (k * T, (k + 1) * T), y, method="Radau", rtol=rtol, atol=atol)
         if not sol.success:
             raise RuntimeError(sol.message)
         y = sol.y[:, -1].copy()
@@ -150,5 +150,21 @@ def main(path):
             w.writerow([name, repr(float(freq)), repr(4e-3), repr(float(c)), repr(float(mean))])
 
 
+def time_peer():
+    """Speed peer for benches/hydraulics.rs: the default damper, 10 Hz, 4 mm, four cycles at
+    rtol 1e-6 (what hevis's default HarmonicOptions run), best of three."""
+    import time
+
+    best = math.inf
+    for _ in range(3):
+        start = time.perf_counter()
+        c, _ = run(default_params(), 10.0, 4e-3, cycles=4, rtol=1e-6)
+        best = min(best, time.perf_counter() - start)
+    print(f"scipy Radau, default damper 10 Hz 4 mm, 4 cycles, rtol 1e-6: {best * 1e3:.1f} ms (c_eq {c:.4f})")
+
+
 if __name__ == "__main__":
-    main(sys.argv[1] if len(sys.argv) > 1 else "tests/data/twin_tube_scipy.csv")
+    if len(sys.argv) > 1 and sys.argv[1] == "--time":
+        time_peer()
+    else:
+        main(sys.argv[1] if len(sys.argv) > 1 else "tests/data/twin_tube_scipy.csv")
