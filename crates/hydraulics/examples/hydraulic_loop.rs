@@ -33,8 +33,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         "pressure_d_Pa",
         "pressure_e_Pa",
     ])?;
-    for (i, s) in response.samples.iter().enumerate() {
-        let p = response.state(i);
+    for (s, p) in response.samples.iter().zip(response.sample_states()) {
         let row = [
             s.time,
             s.displacement,

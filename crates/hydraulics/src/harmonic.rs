@@ -183,9 +183,15 @@ pub struct HarmonicResponse {
 }
 
 impl HarmonicResponse {
-    /// The element states at sample `index`.
-    pub fn state(&self, index: usize) -> &[f64] {
-        &self.states[index * self.state_len..(index + 1) * self.state_len]
+    /// The element states at sample `index` (`None` past the last sample).
+    pub fn state(&self, index: usize) -> Option<&[f64]> {
+        self.states
+            .get(index * self.state_len..(index + 1) * self.state_len)
+    }
+
+    /// The element states of every sample, in sample order.
+    pub fn sample_states(&self) -> impl Iterator<Item = &[f64]> {
+        self.states.chunks_exact(self.state_len.max(1))
     }
 
     fn recorded(&self) -> &[CycleSummary] {

@@ -688,8 +688,8 @@ impl TwinTubeDamper {
     ) -> Result<HarmonicResponse, HydraulicsError> {
         self.check_stroke(excitation.amplitude())?;
         let response = simulate_harmonic(self, excitation, options)?;
-        for (i, sample) in response.samples.iter().enumerate() {
-            for (j, &pressure) in response.state(i).iter().enumerate() {
+        for (sample, pressures) in response.samples.iter().zip(response.sample_states()) {
+            for (j, &pressure) in pressures.iter().enumerate() {
                 if !(pressure > 0.0) {
                     return Err(HydraulicsError::Cavitation {
                         chamber: CHAMBERS[j],

@@ -122,8 +122,8 @@ fn oil_mass_is_conserved() {
         )
         .unwrap();
     let mut worst: f64 = 0.0;
-    for (i, s) in r.samples.iter().enumerate() {
-        worst = worst.max((damper.oil_mass(s.displacement, r.state(i)) / mass0 - 1.0).abs());
+    for (s, pressures) in r.samples.iter().zip(r.sample_states()) {
+        worst = worst.max((damper.oil_mass(s.displacement, pressures) / mass0 - 1.0).abs());
     }
     // The mass-conserving form keeps the total to integration accuracy (measured 4e-11 at
     // rtol 1e-10 with BDF).
