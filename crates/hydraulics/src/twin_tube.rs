@@ -690,7 +690,8 @@ impl TwinTubeDamper {
         let response = simulate_harmonic(self, excitation, options)?;
         for (sample, pressures) in response.samples.iter().zip(response.sample_states()) {
             for (j, &pressure) in pressures.iter().enumerate() {
-                if !(pressure > 0.0) {
+                // NaN counts as a failure too
+                if pressure.is_nan() || pressure <= 0.0 {
                     return Err(HydraulicsError::Cavitation {
                         chamber: CHAMBERS[j],
                         pressure,

@@ -213,8 +213,10 @@ fn static_force_is_gas_charge_on_rod() {
 
 #[test]
 fn bad_parameters_are_named() {
-    let mut p = TwinTubeParams::default();
-    p.gas_volume = -1e-6;
+    let p = TwinTubeParams {
+        gas_volume: -1e-6,
+        ..Default::default()
+    };
     assert!(matches!(
         TwinTubeDamper::new(p),
         Err(HydraulicsError::BadParameter {
@@ -222,8 +224,10 @@ fn bad_parameters_are_named() {
             ..
         })
     ));
-    let mut p = TwinTubeParams::default();
-    p.gas_pressure = 0.9e5;
+    let p = TwinTubeParams {
+        gas_pressure: 0.9e5,
+        ..Default::default()
+    };
     let e = TwinTubeDamper::new(p).unwrap_err();
     assert!(
         matches!(
