@@ -316,3 +316,27 @@ fn matches_scipy_peer() {
     }
     assert_eq!(count, 5);
 }
+
+/// A damper whose bleeds are far too tight pulls chamber D below zero absolute pressure in
+/// extension: the run reports that (or the integrator's failure on it), never numbers.
+#[test]
+fn cavitation_is_an_error_not_a_number() {
+    let mut p = laminar_only();
+    p.piston_leakage = 1e-12;
+    p.base_leakage = 1e-12;
+    let damper = TwinTubeDamper::new(p).unwrap();
+    let e = damper
+        .simulate_harmonic(
+            Harmonic::new(4e-3, 10.0).unwrap(),
+            &HarmonicOptions::default(),
+        )
+        .unwrap_err();
+    eprintln!("{e}");
+    assert!(
+        matches!(
+            e,
+            HydraulicsError::Cavitation { .. } | HydraulicsError::Integration { .. }
+        ),
+        "{e}"
+    );
+}
