@@ -15,6 +15,19 @@
 //! - the energy dissipated per cycle `W = -oint F dx = pi X^2 Im K`, and the equivalent damping
 //!   `c_eq = W / (pi w X^2)` (the thesis's energy-per-cycle definition). Only the first harmonic
 //!   of `F` does work on a sinusoidal stroke, so these are exact for nonlinear elements too.
+//!
+//! # Integrator
+//! diffsol (0.19) advances the states: its variable-order BDF by default ([`Method`] also offers
+//! TR-BDF2, ESDIRK34 and the explicit Tsit45), on nalgebra dense matrices with an LU solve. The
+//! Jacobian comes from forward-difference Jacobian-vector products whose increment is scaled by
+//! the element's [`ForceElement::state_scale`]; the samples come from the solver's own dense
+//! output, of the method's order. Why diffsol and not a hand-written integrator: the crate
+//! README (measured 0.28x the time of a hand-written TR-BDF2 on the damper at rtol 1e-6, and
+//! more accurate per tolerance). A run is deterministic: one thread, no randomness.
+//!
+//! # Accuracy
+//! At the default `relative_tolerance = 1e-6` the damper's equivalent damping is within about
+//! 2e-5 of its converged value; at 1e-9 within 1e-7 (measured against scipy's Radau at 1e-10).
 
 use std::cell::Cell;
 
