@@ -4,10 +4,13 @@
 //! top-level cross-crate tests (`tests/`) and benchmarks (`benches/`) can name one crate:
 //!
 //! - [`magnetics`]: elliptic integrals, the field of cylinders and solenoids, and the axial
-//!   force between coaxial magnets and coils;
+//!   force between coaxial magnets and coils, the actuator stack and the tubular damper;
 //! - [`suspension`]: the hybrid quarter-car suspension (thesis chapter 4): exact H2 and
-//!   band-limited objectives, NSGA-II, Bode and bump responses.
+//!   band-limited objectives, NSGA-II, Bode and bump responses;
+//! - [`hydraulics`]: the twin-tube hydraulic damper (thesis section 2.3) and the pneumatic
+//!   spring (section 5.3), with the stiff integrators they need.
 #![deny(missing_docs)]
 
+pub use hevis_hydraulics as hydraulics;
 pub use hevis_magnetics as magnetics;
 pub use hevis_suspension as suspension;
