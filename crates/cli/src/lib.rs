@@ -11,6 +11,7 @@ pub mod commands;
 pub mod error;
 pub mod models;
 pub mod output;
+pub mod series;
 pub mod spec;
 pub mod sweep;
 
