@@ -204,9 +204,9 @@ impl Design {
     pub fn point(&self, index: u64, values: &mut [f64]) {
         match self.kind {
             DesignKind::Factorial => {
-                for (i, spec) in self.specs.iter().enumerate() {
-                    let digit = (index / self.strides[i]) % spec.count() as u64;
-                    values[i] = spec.value(digit as usize);
+                for (i, grid) in self.grid.iter().enumerate() {
+                    let digit = (index / self.strides[i]) % grid.len() as u64;
+                    values[i] = grid[digit as usize];
                 }
             }
             DesignKind::Sampled {
@@ -214,8 +214,8 @@ impl Design {
                 samples,
                 seed,
             } => {
-                for (i, spec) in self.specs.iter().enumerate() {
-                    values[i] = spec.value(0);
+                for (i, grid) in self.grid.iter().enumerate() {
+                    values[i] = grid[0];
                 }
                 for (dim, &i) in self.swept.iter().enumerate() {
                     let u = match method {
