@@ -17,6 +17,7 @@
 pub mod body;
 pub mod elliptic;
 pub mod error;
+pub mod fem;
 pub mod field;
 pub mod force;
 pub mod moments;
