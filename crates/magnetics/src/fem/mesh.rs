@@ -4,17 +4,24 @@
 //! # Grading
 //! Along each axis the target cell size is the piecewise-linear function
 //! `s(x) = min(h_max, min_e (h_edge + g |x - x_e|))` over the region edges `x_e`: fine at every
-//! edge (where the field of a corner is singular), growing by a factor of about `1 + g` per cell
-//! away from it, capped at `h_max` inside the bodies' bounding box ("the zone") and uncapped,
-//! with the steeper slope `g_far`, from the zone out to the far boundary. Between two
-//! consecutive lines of the geometry the exact integral of `1/s` gives the number of cells and,
-//! inverted in closed form, their positions: a cell count is an integer, but the positions are
-//! smooth functions of the geometry, so a sweep whose counts stay the same gives results that
-//! vary smoothly from point to point, and meshes of the same line counts share one
-//! [`super::solver::Topology`] (pattern and symbolic factorization).
+//! edge (where the field of a corner is singular), growing with distance from it, capped at
+//! `h_max` inside the zone (the bodies' bounding box widened by `zone_margin D` on every side,
+//! so that fields near the bodies are resolved too), and uncapped, with the slope `g_far`, from
+//! the zone out to the far boundary. Between two consecutive lines of the geometry the exact
+//! integral of `1/s` gives the number of cells and, inverted in closed form, their positions: a
+//! cell count is an integer, but the positions are smooth functions of the geometry, so a sweep
+//! whose counts stay the same gives results that vary smoothly from point to point, and meshes
+//! of the same line counts share one [`super::solver::Topology`] (pattern and symbolic
+//! factorization).
 //!
-//! Sizes scale with the problem: `h_max = D / (CELLS_PER_SIZE density)`,
-//! `h_edge = h_max / EDGE_RATIO`, with `D` the larger side of the bounding box (from the axis).
+//! Sizes scale with the problem: `h_max = D / (cells_per_size density)`,
+//! `h_edge = h_max / edge_ratio`, with `D` the larger of the bounding box's height and outer
+//! radius. The defaults (12 cells per size, edge ratio 16, growth 0.8 at the coarse level, i.e.
+//! cells growing by up to 1.4 from one to the next at the default level) were chosen on the
+//! validation cases: the force error is governed by `h_edge`, the interior field error by
+//! `h_max`, and steep growth costs little accuracy with second-order elements (configuration 2
+//! stack: 1.3e-5 force error at 43 thousand unknowns, against 1.7e-4 at 69 thousand with
+//! growth 0.25 and edge ratio 8).
 //!
 //! # Levels
 //! The counts are computed for a coarse level and doubled for the default ("fine") level, the
@@ -39,7 +46,7 @@ use super::FemError;
 /// Coarse-level cells per bounding-box size `D` inside the zone (at density 1).
 pub const CELLS_PER_SIZE: f64 = 12.0;
 /// `h_max / h_edge`.
-pub const EDGE_RATIO: f64 = 8.0;
+pub const EDGE_RATIO: f64 = 16.0;
 /// Largest number of cells of a mesh.
 pub const MAX_CELLS: usize = 4_000_000;
 /// Marks a cell of air in [`Mesh::cell_region`].
@@ -95,7 +102,7 @@ impl Default for MeshOptions {
             order: ElementOrder::Quadratic,
             density: 1.0,
             far_factor: 25.0,
-            growth: 0.25,
+            growth: 0.8,
             far_growth: 0.5,
             zone_margin: 0.5,
             cells_per_size: CELLS_PER_SIZE,

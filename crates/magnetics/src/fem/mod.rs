@@ -35,11 +35,14 @@ pub mod mesh;
 pub mod post;
 pub mod quadrature;
 pub mod solver;
+pub mod stack;
+pub mod study;
 
 pub use bh::BhCurve;
 pub use geometry::{Boundary, IronLaw, Material, Problem, Rect, Region};
 pub use mesh::{ElementOrder, Mesh, MeshOptions};
 pub use solver::{FemModel, Solution, SolverOptions, Topology, TopologyCache};
+pub use study::{Estimate, Solved, Study, StudyOptions};
 
 use thiserror::Error;
 

@@ -131,6 +131,36 @@ impl FemModel {
         total
     }
 
+    /// The largest `|B|` in any iron region, sampled at the quadrature points (T; 0 without
+    /// iron).
+    pub fn iron_flux_density_max(&self, solution: &Solution) -> f64 {
+        let mut points = [Point::default(); MAX_POINTS];
+        let n = self.mesh.order.nodes();
+        let mut largest: f64 = 0.0;
+        for e in 0..self.mesh.elements() {
+            let region = self.mesh.element_region(e);
+            if region == AIR
+                || !matches!(
+                    self.problem.regions[region as usize].material,
+                    Material::Iron(_)
+                )
+            {
+                continue;
+            }
+            let a = self.local_values(solution, e);
+            let count = self.rules.points(&self.mesh, e, &mut points);
+            for p in &points[..count] {
+                let mut b = [0.0; 2];
+                for k in 0..n {
+                    b[0] += a[k] * p.curl[k][0];
+                    b[1] += a[k] * p.curl[k][1];
+                }
+                largest = largest.max(b[0].hypot(b[1]));
+            }
+        }
+        largest
+    }
+
     /// The eggshell weight at every node for the body made of `body` (region indices).
     fn eggshell_weights(&self, body: &[usize]) -> Result<Vec<f64>, FemError> {
         if body.is_empty() {

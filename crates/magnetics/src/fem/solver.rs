@@ -308,7 +308,7 @@ impl Default for SolverOptions {
         SolverOptions {
             max_iterations: 40,
             step_tolerance: 1e-9,
-            residual_tolerance: 1e-11,
+            residual_tolerance: 1e-6,
         }
     }
 }
@@ -415,6 +415,9 @@ pub struct FemModel {
     memory: MemBuffer,
     /// Whether `factor` holds the linear problem's factorization.
     linear_factored: bool,
+    /// Whether `factor` holds any factorization (for a nonlinear problem: the Jacobian of the
+    /// last Newton step).
+    factored: bool,
     nonlinear: bool,
 }
 
@@ -461,6 +464,7 @@ impl FemModel {
             rules: Rules::default(),
             options: solver,
             linear_factored: false,
+            factored: false,
             nonlinear: problem.is_nonlinear(),
         })
     }
@@ -488,6 +492,24 @@ impl FemModel {
             None
         } else {
             Some(&self.laws[region as usize])
+        }
+    }
+
+    /// `solution` of `other` (a model of the same problem on another mesh) interpolated onto
+    /// this model's nodes: the starting point of Newton's method on a finer mesh.
+    pub fn interpolated(&self, other: &FemModel, solution: &Solution) -> Solution {
+        let (ni, nj) = self.mesh.node_dims();
+        let mut potential = vec![0.0; ni * nj];
+        for j in 1..nj - 1 {
+            for i in 1..ni - 1 {
+                let (a, _) = other.field(solution, self.mesh.node_r[i], self.mesh.node_z[j]);
+                potential[i + j * ni] = a;
+            }
+        }
+        Solution {
+            potential,
+            iterations: 0,
+            scales: solution.scales.clone(),
         }
     }
 
@@ -558,6 +580,101 @@ impl FemModel {
         })
     }
 
+    /// The linear response to a small change of the sources, `K(at) dA = f(increment)`, with
+    /// `K(at)` the exact Jacobian at the solution `at` (the constant stiffness matrix of a linear
+    /// problem): the incremental field of a coil current, for incremental inductances and force
+    /// constants. `increment` multiplies each region's source like [`FemModel::solve`]'s
+    /// `scales`.
+    pub fn tangent(&mut self, at: &Solution, increment: &[f64]) -> Result<Solution, FemError> {
+        if increment.len() != self.problem.regions.len() || at.scales.len() != increment.len() {
+            return Err(FemError::Solver(format!(
+                "{} increments for {} regions",
+                increment.len(),
+                self.problem.regions.len()
+            )));
+        }
+        let n = self.topology.free;
+        let (ni, nj) = self.mesh.node_dims();
+        if self.nonlinear {
+            let mut x = vec![0.0; n];
+            for node in 0..ni * nj {
+                let d = dof(node, ni, nj);
+                if d != NONE {
+                    x[d as usize] = at.potential[node];
+                }
+            }
+            let scales = at.scales.clone();
+            self.assemble(&x, &scales, Pass::Matrix);
+            self.factorize()?;
+        } else if !self.linear_factored {
+            let x = vec![0.0; n];
+            self.assemble(&x, increment, Pass::Matrix);
+            self.factorize()?;
+            self.linear_factored = true;
+        }
+        let mut rhs = vec![0.0; n];
+        self.assemble_load(increment, &mut rhs);
+        self.back_solve(&mut rhs);
+        let mut potential = vec![0.0; ni * nj];
+        for (node, value) in potential.iter_mut().enumerate() {
+            let d = dof(node, ni, nj);
+            if d != NONE {
+                *value = rhs[d as usize];
+            }
+        }
+        Ok(Solution {
+            potential,
+            iterations: 0,
+            scales: increment.to_vec(),
+        })
+    }
+
+    /// A predictor for a nearby source case: `at + dA` with `dA` the response to `increment`
+    /// through the Jacobian last factored (that of the last Newton step of the solve that gave
+    /// `at`, or the exact tangent if there is none). Only a starting point for
+    /// [`FemModel::solve`]; for the exact incremental response use [`FemModel::tangent`].
+    pub fn predict(
+        &mut self,
+        at: &Solution,
+        increment: &[f64],
+        amount: f64,
+    ) -> Result<Solution, FemError> {
+        let delta = if self.factored && increment.len() == self.problem.regions.len() {
+            let n = self.topology.free;
+            let mut rhs = vec![0.0; n];
+            self.assemble_load(increment, &mut rhs);
+            self.back_solve(&mut rhs);
+            let (ni, nj) = self.mesh.node_dims();
+            let mut potential = vec![0.0; ni * nj];
+            for (node, value) in potential.iter_mut().enumerate() {
+                let d = dof(node, ni, nj);
+                if d != NONE {
+                    *value = rhs[d as usize];
+                }
+            }
+            potential
+        } else {
+            self.tangent(at, increment)?.potential
+        };
+        let potential = at
+            .potential
+            .iter()
+            .zip(&delta)
+            .map(|(a, d)| a + amount * d)
+            .collect();
+        let scales = at
+            .scales
+            .iter()
+            .zip(increment)
+            .map(|(s, i)| s + amount * i)
+            .collect();
+        Ok(Solution {
+            potential,
+            iterations: 0,
+            scales,
+        })
+    }
+
     /// The Newton iteration (see the module documentation); returns the steps taken.
     fn newton(&mut self, scales: &[f64], x: &mut [f64]) -> Result<usize, FemError> {
         let n = self.topology.free;
@@ -571,11 +688,12 @@ impl FemModel {
         if load_norm == 0.0 && norm(&residual) == 0.0 {
             return Ok(0);
         }
+        let warm = x.iter().any(|&v| v != 0.0);
         let mut last_residual = f64::INFINITY;
         for iteration in 1..=self.options.max_iterations {
             let res_norm = norm(&residual);
             last_residual = res_norm / load_norm.max(f64::MIN_POSITIVE);
-            if iteration > 1 && res_norm <= self.options.residual_tolerance * load_norm {
+            if (iteration > 1 || warm) && res_norm <= self.options.residual_tolerance * load_norm {
                 return Ok(iteration - 1);
             }
             self.factorize()?;
@@ -822,4 +940,99 @@ enum Pass {
 
 fn norm(v: &[f64]) -> f64 {
     v.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::fem::geometry::{Rect, Region};
+    use std::sync::Arc;
+
+    fn matvec(model: &FemModel, v: &[f64]) -> Vec<f64> {
+        let topo = &model.topology;
+        let mut out = vec![0.0; v.len()];
+        for col in 0..topo.free {
+            for k in topo.col_ptr[col]..topo.col_ptr[col + 1] {
+                let row = topo.row_idx[k];
+                let a = model.matrix[k];
+                out[row] += a * v[col];
+                if row != col {
+                    out[col] += a * v[row];
+                }
+            }
+        }
+        out
+    }
+
+    #[test]
+    fn jacobian_is_the_derivative_of_the_residual_and_the_residual_of_the_energy() {
+        let curve = crate::fem::bh::BhCurve::atan(1000.0, 2.0).expect("law");
+        let problem = Problem::new(vec![
+            Region::new(
+                "magnet",
+                Rect::new(0.0, 0.01, 0.001, 0.011),
+                Material::Magnet {
+                    polarization: 1.3,
+                    recoil_permeability: 1.05,
+                },
+            ),
+            Region::new(
+                "plate",
+                Rect::new(0.0, 0.03, -0.001, 0.0),
+                Material::Iron(IronLaw::Saturating(Arc::new(curve))),
+            ),
+        ]);
+        let options = MeshOptions {
+            density: 0.5,
+            ..MeshOptions::default()
+        };
+        let mut model = FemModel::new(
+            &problem,
+            &options,
+            0,
+            SolverOptions::default(),
+            &TopologyCache::new(),
+        )
+        .expect("model");
+        let solution = model.solve_nominal().expect("solve");
+        let (ni, nj) = model.mesh.node_dims();
+        let n = model.topology.free;
+        let mut x = vec![0.0; n];
+        for node in 0..ni * nj {
+            let d = dof(node, ni, nj);
+            if d != NONE {
+                // off the solution, so that the residual is not zero
+                x[d as usize] = 0.7 * solution.potential[node] * (1.0 + 0.1 * (node as f64).sin());
+            }
+        }
+        // a deterministic direction with structure on the scale of the solution
+        let scale = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let v: Vec<f64> = (0..n)
+            .map(|k| scale * ((k as f64 * 0.7).sin() + 0.3 * (k as f64 * 0.013).cos()))
+            .collect();
+        let scales = vec![1.0, 1.0];
+        let mut r0 = vec![0.0; n];
+        let e0 = model.assemble_into(&x, &scales, Pass::Full, &mut r0);
+        let kv = matvec(&model, &v);
+        let eps = 1e-6;
+        let (mut rp, mut rm) = (vec![0.0; n], vec![0.0; n]);
+        let xp: Vec<f64> = x.iter().zip(&v).map(|(a, b)| a + eps * b).collect();
+        let xm: Vec<f64> = x.iter().zip(&v).map(|(a, b)| a - eps * b).collect();
+        let ep = model.assemble_into(&xp, &scales, Pass::Full, &mut rp);
+        let em = model.assemble_into(&xm, &scales, Pass::Full, &mut rm);
+        let fd: Vec<f64> = rp
+            .iter()
+            .zip(&rm)
+            .map(|(p, m)| (p - m) / (2.0 * eps))
+            .collect();
+        let err = norm(&fd.iter().zip(&kv).map(|(a, b)| a - b).collect::<Vec<_>>()) / norm(&kv);
+        assert!(err < 1e-6, "Jacobian against central differences: {err:e}");
+        // the residual is the energy's gradient
+        let de = (ep - em) / (2.0 * eps);
+        let rv: f64 = r0.iter().zip(&v).map(|(a, b)| a * b).sum();
+        assert!(
+            (de - rv).abs() < 1e-6 * rv.abs() + 1e-9 * e0.abs(),
+            "dE/dv {de} vs R.v {rv}"
+        );
+    }
 }
