@@ -37,6 +37,7 @@ pub mod quadrature;
 pub mod solver;
 pub mod stack;
 pub mod study;
+pub mod tubular;
 
 pub use bh::BhCurve;
 pub use geometry::{Boundary, IronLaw, Material, Problem, Rect, Region};

@@ -134,17 +134,25 @@ impl FemModel {
     /// The largest `|B|` in any iron region, sampled at the quadrature points (T; 0 without
     /// iron).
     pub fn iron_flux_density_max(&self, solution: &Solution) -> f64 {
+        let iron: Vec<usize> = self
+            .problem
+            .regions
+            .iter()
+            .enumerate()
+            .filter(|(_, r)| matches!(r.material, Material::Iron(_)))
+            .map(|(k, _)| k)
+            .collect();
+        self.region_flux_density_max(solution, &iron)
+    }
+
+    /// The largest `|B|` in the regions `regions`, sampled at the quadrature points (T).
+    pub fn region_flux_density_max(&self, solution: &Solution, regions: &[usize]) -> f64 {
         let mut points = [Point::default(); MAX_POINTS];
         let n = self.mesh.order.nodes();
         let mut largest: f64 = 0.0;
         for e in 0..self.mesh.elements() {
             let region = self.mesh.element_region(e);
-            if region == AIR
-                || !matches!(
-                    self.problem.regions[region as usize].material,
-                    Material::Iron(_)
-                )
-            {
+            if region == AIR || !regions.contains(&(region as usize)) {
                 continue;
             }
             let a = self.local_values(solution, e);
@@ -242,11 +250,41 @@ impl FemModel {
     /// The z force on the body made of regions `body`, by the weighted Maxwell stress over the
     /// surrounding air (N).
     pub fn force_eggshell(&self, solution: &Solution, body: &[usize]) -> Result<f64, FemError> {
+        let mut out = [0.0];
+        self.eggshell(solution, &[], body, &mut out)?;
+        Ok(out[0])
+    }
+
+    /// The derivatives of the eggshell force along field increments:
+    /// `d/de F(base + e delta)` at `e = 0` for each `delta` (N per unit of its source), the
+    /// stress being quadratic in `B`. With `delta` the tangent response to a coil's unit current
+    /// this is the force constant `dF/di`, which equals the derivative of that coil's flux
+    /// linkage with the body's position (co-energy reciprocity).
+    pub fn force_eggshell_derivatives(
+        &self,
+        base: &Solution,
+        deltas: &[Solution],
+        body: &[usize],
+    ) -> Result<Vec<f64>, FemError> {
+        let mut out = vec![0.0; deltas.len()];
+        self.eggshell(base, deltas, body, &mut out)?;
+        Ok(out)
+    }
+
+    /// The eggshell force of `solution` into `out[0]` when `deltas` is empty, else its
+    /// derivative along each delta into `out[k]`.
+    fn eggshell(
+        &self,
+        solution: &Solution,
+        deltas: &[Solution],
+        body: &[usize],
+        out: &mut [f64],
+    ) -> Result<(), FemError> {
         let g = self.eggshell_weights(body)?;
         let mut points = [Point::default(); MAX_POINTS];
         let mut nodes = [0usize; 6];
         let n = self.mesh.order.nodes();
-        let mut force = 0.0;
+        out.fill(0.0);
         for e in 0..self.mesh.elements() {
             let region = self.mesh.element_region(e);
             if region != AIR && self.problem.regions[region as usize].material.is_body() {
@@ -274,12 +312,26 @@ impl FemModel {
                     gz -= gl[k] * p.curl[k][0];
                     gr += gl[k] * (p.curl[k][1] - p.value[k] * inv_r);
                 }
-                let t_zr = bz * br / MU0;
-                let t_zz = 0.5 * (bz * bz - br * br) / MU0;
-                force -= p.weight * (t_zr * gr + t_zz * gz);
+                if deltas.is_empty() {
+                    let t_zr = bz * br / MU0;
+                    let t_zz = 0.5 * (bz * bz - br * br) / MU0;
+                    out[0] -= p.weight * (t_zr * gr + t_zz * gz);
+                    continue;
+                }
+                for (slot, delta) in out.iter_mut().zip(deltas) {
+                    let (mut dbr, mut dbz) = (0.0, 0.0);
+                    for k in 0..n {
+                        let d = delta.potential[nodes[k]];
+                        dbr += d * p.curl[k][0];
+                        dbz += d * p.curl[k][1];
+                    }
+                    let t_zr = (dbz * br + bz * dbr) / MU0;
+                    let t_zz = (bz * dbz - br * dbr) / MU0;
+                    *slot -= p.weight * (t_zr * gr + t_zz * gz);
+                }
             }
         }
-        Ok(force)
+        Ok(())
     }
 
     /// The z force from the Maxwell stress on the sides of `contour` (N): the force on what the

@@ -629,6 +629,43 @@ impl FemModel {
         })
     }
 
+    /// The tangent responses to several source increments at `at`, factoring the Jacobian
+    /// once (see [`FemModel::tangent`]).
+    pub fn tangents(
+        &mut self,
+        at: &Solution,
+        increments: &[Vec<f64>],
+    ) -> Result<Vec<Solution>, FemError> {
+        let mut out = Vec::with_capacity(increments.len());
+        for (k, increment) in increments.iter().enumerate() {
+            if k == 0 {
+                out.push(self.tangent(at, increment)?);
+                continue;
+            }
+            if increment.len() != self.problem.regions.len() {
+                return Err(FemError::Solver("an increment of the wrong length".into()));
+            }
+            let n = self.topology.free;
+            let mut rhs = vec![0.0; n];
+            self.assemble_load(increment, &mut rhs);
+            self.back_solve(&mut rhs);
+            let (ni, nj) = self.mesh.node_dims();
+            let mut potential = vec![0.0; ni * nj];
+            for (node, value) in potential.iter_mut().enumerate() {
+                let d = dof(node, ni, nj);
+                if d != NONE {
+                    *value = rhs[d as usize];
+                }
+            }
+            out.push(Solution {
+                potential,
+                iterations: 0,
+                scales: increment.clone(),
+            });
+        }
+        Ok(out)
+    }
+
     /// A predictor for a nearby source case: `at + dA` with `dA` the response to `increment`
     /// through the Jacobian last factored (that of the last Newton step of the solve that gave
     /// `at`, or the exact tangent if there is none). Only a starting point for

@@ -211,8 +211,22 @@ impl Machine {
         let mut grads = [0.0; MAX_COILS];
         self.layout
             .linkage_gradients(self.armature_offset, &mut grads);
+        self.small_stroke_with_gradients(&grads, connection, r_ext, omega, amplitude)
+    }
+
+    /// [`Machine::small_stroke`] with the coil gradients `d lambda_k / dx` at the mean position
+    /// given (`grads[..coils]`, V s/m) instead of taken from the layout's flux profile: for
+    /// gradients from a field solution (see `crate::fem::tubular`).
+    pub fn small_stroke_with_gradients(
+        &self,
+        grads: &[f64],
+        connection: Connection,
+        r_ext: f64,
+        omega: f64,
+        amplitude: f64,
+    ) -> (Performance, f64) {
         let mut k = [0.0; MAX_CHANNELS];
-        self.channel_constants(connection, &grads, &mut k);
+        self.channel_constants(connection, grads, &mut k);
         let ch = self.channels(connection, r_ext);
         // Loaded channels share one impedance, so only the sums of K^2 matter.
         let loaded_k2: f64 = k[..ch.differential].iter().map(|x| x * x).sum();
