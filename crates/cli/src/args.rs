@@ -1,7 +1,7 @@
 //! Command-line argument definitions (clap derive). Flags carry their unit in their name when it
 //! is not SI (`--r-mm`); the command modules convert at the edge.
 
-use clap::{Args, Parser, Subcommand};
+use clap::{Args, Parser, Subcommand, ValueEnum};
 use std::path::PathBuf;
 
 /// hevis: design-space explorer for hybrid electromagnetic vibration isolation systems.
@@ -84,12 +84,56 @@ pub struct EllipArgs {
     pub n: Option<f64>,
 }
 
+/// Which model computes a field or a force.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum FieldModel {
+    /// The analytic kernels: magnets and coils in air, exact.
+    #[default]
+    Analytic,
+    /// Axisymmetric finite elements: any coaxial arrangement of magnets, coils and iron.
+    Fem,
+}
+
+/// Finite-element element order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum FemOrder {
+    /// Second-order triangles (the default).
+    #[default]
+    P2,
+    /// First-order triangles (fast mode).
+    P1,
+}
+
+/// Options of the finite-element model shared by `hevis field` and `hevis force`.
+#[derive(Debug, Args, Clone)]
+pub struct FemArgs {
+    /// analytic (magnets and coils in air) or fem (finite elements, iron allowed)
+    #[arg(long, value_enum, default_value_t = FieldModel::Analytic)]
+    pub model: FieldModel,
+    /// More bodies for the finite-element model (repeatable): magnet:..., coil:..., or
+    /// iron:ri_mm=..,ro_mm=..,h_mm=..,z_mm=..,js_T=..,mu_i=.. (atan law) | mu_r=.. (linear) |
+    /// bh=FILE (a two-column H (A/m), B (T) table)
+    #[arg(long = "body", value_name = "SPEC")]
+    pub bodies: Vec<String>,
+    /// Finite-element mesh density (cells per direction relative to the default)
+    #[arg(long, default_value_t = 1.0)]
+    pub mesh_density: f64,
+    /// Finite-element order
+    #[arg(long, value_enum, default_value_t = FemOrder::P2)]
+    pub fem_order: FemOrder,
+    /// Outer boundary of the finite-element domain, R_MAX,Z_MIN,Z_MAX in mm (A = 0 there);
+    /// placed automatically far away when not given
+    #[arg(long, value_name = "R,ZMIN,ZMAX")]
+    pub domain_mm: Option<String>,
+}
+
 /// Arguments of `hevis field`.
 #[derive(Debug, Args)]
 #[command(allow_negative_numbers = true)]
 pub struct FieldArgs {
     /// The source body: magnet:ri_mm=..,ro_mm=..,h_mm=..,z_mm=..,j_T=.. or
-    /// coil:ri_mm=..,ro_mm=..,h_mm=..,z_mm=..,turns=..,current_A=..
+    /// coil:ri_mm=..,ro_mm=..,h_mm=..,z_mm=..,turns=..,current_A=.. (with --model fem also
+    /// iron:..., and magnets take mu_rec=..)
     #[arg(long)]
     pub source: String,
     /// Radius of the field point (mm).
@@ -104,6 +148,9 @@ pub struct FieldArgs {
     /// Gauss-Legendre order of a thick coil's radial integral.
     #[arg(long, default_value_t = hevis_magnetics::force::DEFAULT_COIL_ORDER)]
     pub order: usize,
+    /// Finite-element options.
+    #[command(flatten)]
+    pub fem: FemArgs,
 }
 
 /// Arguments of `hevis force`.
@@ -119,4 +166,7 @@ pub struct ForceArgs {
     /// Gauss-Legendre order of thick coils' radial integrals.
     #[arg(long, default_value_t = hevis_magnetics::force::DEFAULT_COIL_ORDER)]
     pub order: usize,
+    /// Finite-element options.
+    #[command(flatten)]
+    pub fem: FemArgs,
 }

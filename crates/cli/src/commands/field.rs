@@ -1,7 +1,8 @@
 //! `hevis field --source SPEC (--r-mm R --z-mm Z | --points FILE)`.
 
+use super::fem::{check_analytic, regions, solve, study};
 use super::{finite, rule};
-use crate::args::FieldArgs;
+use crate::args::{FieldArgs, FieldModel};
 use crate::output::{Field, Table};
 use crate::spec::parse_body;
 use crate::UsageError;
@@ -11,14 +12,22 @@ use std::io::Write;
 
 /// Prints `r_mm,z_mm,br_T,bz_T`, one row per point. Points on a source's edge circle, where the
 /// field is infinite, are printed with `inf` and reported on stderr.
+///
+/// With `--model fem` the field of the source and every `--body` together (iron included), by
+/// finite elements, recovered from the potential at each point (see
+/// [`hevis_magnetics::fem::FemModel::field_recovered`]); points outside the domain are refused.
 pub fn run(args: &FieldArgs, out: &mut impl Write, err: &mut impl Write) -> Result<()> {
-    let source = parse_body("--source", &args.source)?;
-    let rule = rule(args.order)?;
     let points = match (&args.points, args.r_mm, args.z_mm) {
         (Some(path), _, _) => read_points(path)?,
         (None, Some(r), Some(z)) => vec![(finite("--r-mm", r)?, finite("--z-mm", z)?)],
         _ => return Err(UsageError::new("give --r-mm and --z-mm, or --points FILE").into()),
     };
+    if args.fem.model == FieldModel::Fem {
+        return run_fem(args, &points, out);
+    }
+    check_analytic(&args.fem)?;
+    let source = parse_body("--source", &args.source)?;
+    let rule = rule(args.order)?;
     let mut table = Table::new(out, &["r_mm", "z_mm", "br_T", "bz_T"])?;
     for (r_mm, z_mm) in points {
         let (br, bz) = body_field(&source, r_mm * 1e-3, z_mm * 1e-3, &rule);
@@ -30,6 +39,38 @@ pub fn run(args: &FieldArgs, out: &mut impl Write, err: &mut impl Write) -> Resu
             Field::Number(z_mm),
             Field::Number(br),
             Field::Number(bz),
+        ])?;
+    }
+    table.finish()?;
+    Ok(())
+}
+
+fn run_fem(args: &FieldArgs, points: &[(f64, f64)], out: &mut impl Write) -> Result<()> {
+    let regions = regions(&[("--source", &args.source, "source")], &args.fem)?;
+    let (problem, options) = study(regions, &args.fem)?;
+    let (study, solved) = solve(&problem, &options)?;
+    let fine = study.fine();
+    let domain = fine.mesh().domain();
+    for &(r_mm, z_mm) in points {
+        let (r, z) = (r_mm * 1e-3, z_mm * 1e-3);
+        if r < 0.0 || r > domain.r_max || z < domain.z_min || z > domain.z_max {
+            return Err(UsageError(format!(
+                "the point r_mm={r_mm}, z_mm={z_mm} lies outside the domain (r 0..{} mm, z {}..{} mm)",
+                domain.r_max * 1e3,
+                domain.z_min * 1e3,
+                domain.z_max * 1e3
+            ))
+            .into());
+        }
+    }
+    let mut table = Table::new(out, &["r_mm", "z_mm", "br_T", "bz_T"])?;
+    for &(r_mm, z_mm) in points {
+        let b = fine.field_recovered(&solved.fine, r_mm * 1e-3, z_mm * 1e-3);
+        table.row(&[
+            Field::Number(r_mm),
+            Field::Number(z_mm),
+            Field::Number(b[0]),
+            Field::Number(b[1]),
         ])?;
     }
     table.finish()?;

@@ -1,15 +1,23 @@
-//! `hevis force --lower SPEC --upper SPEC`.
+//! `hevis force --lower SPEC --upper SPEC [--model fem [--body SPEC]...]`.
 
+use super::fem::{check_analytic, contour_around, fem_error, regions, solve, study};
 use super::rule;
-use crate::args::ForceArgs;
+use crate::args::{FieldModel, ForceArgs};
 use crate::error::geometry;
 use crate::output::{Field, Table};
 use crate::spec::parse_body;
 use anyhow::Result;
+use hevis_magnetics::fem::Material;
 use std::io::Write;
 
-/// Prints `force_N` and the z force on the upper body.
+/// Prints `force_N`, the z force on the upper body. With `--model fem` also its mesh-refinement
+/// error estimate, the Maxwell stress on a contour around the upper body (a cross-check), the
+/// Lorentz force when the upper body is a coil, and the Newton steps.
 pub fn run(args: &ForceArgs, out: &mut impl Write) -> Result<()> {
+    if args.fem.model == FieldModel::Fem {
+        return run_fem(args, out);
+    }
+    check_analytic(&args.fem)?;
     let lower = parse_body("--lower", &args.lower)?;
     let upper = parse_body("--upper", &args.upper)?;
     let rule = rule(args.order)?;
@@ -17,6 +25,52 @@ pub fn run(args: &ForceArgs, out: &mut impl Write) -> Result<()> {
         .map_err(|e| geometry("--lower and --upper", e))?;
     let mut table = Table::new(out, &["force_N"])?;
     table.row(&[Field::Number(force)])?;
+    table.finish()?;
+    Ok(())
+}
+
+fn run_fem(args: &ForceArgs, out: &mut impl Write) -> Result<()> {
+    let regions = regions(
+        &[
+            ("--lower", &args.lower, "lower"),
+            ("--upper", &args.upper, "upper"),
+        ],
+        &args.fem,
+    )?;
+    let (problem, options) = study(regions, &args.fem)?;
+    let (study, solved) = solve(&problem, &options)?;
+    let target = [1usize];
+    let force = study
+        .measure(&solved, |m, s| m.force_eggshell(s, &target))
+        .map_err(|e| fem_error("--upper", e))?;
+    let fine = study.fine();
+    let contour = contour_around(&problem, 1, fine.mesh().domain());
+    let stress = fine
+        .force_contour(&solved.fine, contour)
+        .map_err(|e| fem_error("--upper", e))?;
+    let lorentz = match problem.regions[1].material {
+        Material::Coil { .. } => Field::Number(fine.force_lorentz(&solved.fine, &target)),
+        _ => Field::Empty,
+    };
+    let mut table = Table::new(
+        out,
+        &[
+            "force_N",
+            "force_err_N",
+            "force_contour_N",
+            "force_lorentz_N",
+            "newton_iterations",
+            "unknowns",
+        ],
+    )?;
+    table.row(&[
+        Field::Number(force.value),
+        Field::Number(force.error),
+        Field::Number(stress),
+        lorentz,
+        Field::Number(solved.fine.iterations as f64),
+        Field::Number(fine.topology().unknowns() as f64),
+    ])?;
     table.finish()?;
     Ok(())
 }

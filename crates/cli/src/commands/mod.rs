@@ -1,5 +1,6 @@
 //! One module per command; each maps parsed flags onto library calls and writes a table.
 
+pub mod fem;
 pub mod field;
 pub mod force;
 pub mod kernel;

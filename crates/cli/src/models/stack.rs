@@ -1,10 +1,23 @@
-//! `hevis sweep stack`: the active actuator's mirrored magnet-coil stacks
-//! ([`hevis_magnetics::stack`]), inputs in millimetres and outputs with units in their names.
+//! `hevis sweep stack`: the active actuator's mirrored magnet-coil stacks, inputs in millimetres
+//! and outputs with units in their names.
+//!
+//! `--model analytic` (the default) is [`hevis_magnetics::stack`]: configuration 1, exact
+//! kernels, microseconds a point. `--model fem` is [`hevis_magnetics::fem::stack`]: the same
+//! columns from axisymmetric finite elements, with configuration 2 (`--f-over-e` > 0), back iron
+//! and a coil yoke, saturating iron and the magnets' recoil permeability, about a second a
+//! point, plus each force's mesh-refinement error estimate. Inputs that only the finite-element
+//! model reads are refused with the analytic model unless they are at their neutral value.
 
 use crate::sweep::engine::Observer;
 use crate::sweep::{Domain, Input, InputKind, Model, Output, Status};
+use hevis_magnetics::fem::stack::{StackFem, StackFemReport, StackIron};
+use hevis_magnetics::fem::{
+    BhCurve, ElementOrder, FemError, IronLaw, MeshOptions, SolverOptions, StudyOptions,
+    TopologyCache,
+};
 use hevis_magnetics::quadrature::{GaussLegendre, MAX_ORDER};
 use hevis_magnetics::stack::{StackGeometry, StackMaterials, StackPair};
+use std::sync::Arc;
 
 const MM: f64 = 1e-3;
 
@@ -126,7 +139,101 @@ pub const INPUTS: &[Input] = &[
         default: "8",
         kind: InputKind::Number(Domain::closed(1.0, MAX_ORDER as f64).integers()),
     },
+    Input {
+        name: "model",
+        help: "analytic (configuration 1, exact kernels) or fem (finite elements: iron, configuration 2)",
+        default: "analytic",
+        kind: InputKind::Choice(&["analytic", "fem"]),
+    },
+    Input {
+        name: "mu_rec",
+        help: "magnets' relative recoil permeability (fem; the analytic model assumes 1; NdFeB is about 1.05)",
+        default: "1",
+        kind: InputKind::Number(Domain::closed(1.0, 2.0)),
+    },
+    Input {
+        name: "iron_law",
+        help: "iron of the f part, back iron and yoke (fem): saturating (atan law) or linear (mu_r = iron_mu_i)",
+        default: "saturating",
+        kind: InputKind::Choice(&["saturating", "linear"]),
+    },
+    Input {
+        name: "iron_mu_i",
+        help: "iron's initial relative permeability (fem)",
+        default: "1000",
+        kind: InputKind::Number(Domain {
+            min: 1.0,
+            min_inclusive: false,
+            max: 1e6,
+            max_inclusive: true,
+            integer: false,
+        }),
+    },
+    Input {
+        name: "iron_js_T",
+        help: "iron's saturation polarization J_s of the atan law (fem) (T)",
+        default: "2.1",
+        kind: InputKind::Number(Domain::POSITIVE),
+    },
+    Input {
+        name: "back_iron_mm",
+        help: "back-iron plate on the back of each stack, d to c + yoke (fem; 0 = none) (mm)",
+        default: "0",
+        kind: InputKind::Number(Domain::NON_NEGATIVE),
+    },
+    Input {
+        name: "yoke_mm",
+        help: "radial thickness of the iron yoke around each coil (fem; 0 = none) (mm)",
+        default: "0",
+        kind: InputKind::Number(Domain::NON_NEGATIVE),
+    },
+    Input {
+        name: "mesh_density",
+        help: "finite-element mesh density, cells per direction relative to the default (fem)",
+        default: "1",
+        kind: InputKind::Number(Domain::closed(0.25, 8.0)),
+    },
+    Input {
+        name: "fem_order",
+        help: "finite-element order (fem): p2 (second-order triangles) or p1 (first order, fast)",
+        default: "p2",
+        kind: InputKind::Choice(&["p2", "p1"]),
+    },
+    Input {
+        name: "error_estimate",
+        help: "solve the coarse mesh too for the *_err_N columns (fem; about +30% time)",
+        default: "on",
+        kind: InputKind::Choice(&["on", "off"]),
+    },
+    Input {
+        name: "newton_max",
+        help: "largest number of Newton steps of a field solution (fem); a point that needs more is reported failed",
+        default: "40",
+        kind: InputKind::Number(Domain::closed(1.0, 200.0).integers()),
+    },
+    Input {
+        name: "fem_equilibrium",
+        help: "search the equilibrium gap by finite elements (fem; one field solution per step, about +5 s)",
+        default: "off",
+        kind: InputKind::Choice(&["off", "on"]),
+    },
 ];
+
+/// Index of each input in [`INPUTS`].
+mod at {
+    pub const MODEL: usize = 18;
+    pub const MU_REC: usize = 19;
+    pub const IRON_LAW: usize = 20;
+    pub const IRON_MU_I: usize = 21;
+    pub const IRON_JS: usize = 22;
+    pub const BACK_IRON: usize = 23;
+    pub const YOKE: usize = 24;
+    pub const DENSITY: usize = 25;
+    pub const ORDER: usize = 26;
+    pub const ESTIMATE: usize = 27;
+    pub const NEWTON_MAX: usize = 28;
+    pub const EQUILIBRIUM: usize = 29;
+}
 
 /// The outputs, in column order.
 pub const OUTPUTS: &[Output] = &[
@@ -192,17 +299,48 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "mass_kg",
-        help: "active mass of both stacks",
+        help: "active mass of both stacks (magnets, copper and, with fem, iron)",
     },
     Output {
         name: "force_variation_per_kg_N_per_kg",
         help: "force variation per kilogram of active mass",
     },
+    Output {
+        name: "iron_mass_kg",
+        help: "iron mass of both stacks (f part, back iron, yoke; 0 for the analytic model)",
+    },
+    Output {
+        name: "force_err_N",
+        help: "mesh-refinement estimate of force_N's error (fem)",
+    },
+    Output {
+        name: "force0_err_N",
+        help: "mesh-refinement estimate of force0_N's error (fem)",
+    },
+    Output {
+        name: "force_variation_err_N",
+        help: "mesh-refinement estimate of force_variation_N's error (fem)",
+    },
+    Output {
+        name: "force_plane_N",
+        help: "force_N from the Maxwell stress on the mid-gap plane, a cross-check (fem)",
+    },
+    Output {
+        name: "newton_iterations",
+        help: "largest number of Newton steps of the current cases (fem; 1 for linear iron)",
+    },
+    Output {
+        name: "iron_b_max_T",
+        help:
+            "largest flux density sampled in the iron at zero current (fem; corners are singular)",
+    },
 ];
 
-/// The stack model with its quadrature rules built once.
+/// The stack model with its quadrature rules built once and the finite-element topologies
+/// shared by every design point.
 pub struct StackModel {
     rules: Vec<GaussLegendre>,
+    topologies: TopologyCache,
 }
 
 impl Default for StackModel {
@@ -217,7 +355,126 @@ impl StackModel {
         let rules = (1..=MAX_ORDER)
             .map(|n| GaussLegendre::new(n).expect("orders 1..=MAX_ORDER are valid"))
             .collect();
-        StackModel { rules }
+        StackModel {
+            rules,
+            topologies: TopologyCache::new(),
+        }
+    }
+
+    /// Whether the point asks for the finite-element model.
+    fn is_fem(v: &[f64]) -> bool {
+        v[at::MODEL] == 1.0
+    }
+
+    /// The finite-element part of a design point.
+    fn fem_parts(v: &[f64]) -> Result<(StackIron, StudyOptions), FemError> {
+        let iron = if v[at::IRON_LAW] == 1.0 {
+            IronLaw::Linear {
+                relative_permeability: v[at::IRON_MU_I],
+            }
+        } else {
+            IronLaw::Saturating(Arc::new(BhCurve::atan(v[at::IRON_MU_I], v[at::IRON_JS])?))
+        };
+        let stack_iron = StackIron {
+            recoil_permeability: v[at::MU_REC],
+            iron,
+            back_iron: v[at::BACK_IRON] * MM,
+            yoke: v[at::YOKE] * MM,
+        };
+        let options = StudyOptions {
+            mesh: MeshOptions {
+                density: v[at::DENSITY],
+                order: if v[at::ORDER] == 1.0 {
+                    ElementOrder::Linear
+                } else {
+                    ElementOrder::Quadratic
+                },
+                ..MeshOptions::default()
+            },
+            estimate: v[at::ESTIMATE] == 0.0,
+            solver: SolverOptions {
+                max_iterations: v[at::NEWTON_MAX] as usize,
+                ..SolverOptions::default()
+            },
+        };
+        Ok((stack_iron, options))
+    }
+
+    fn fem_model<'c>(&'c self, v: &[f64]) -> Result<StackFem<'c>, FemError> {
+        let (geometry, materials) = StackModel::parts(v);
+        let (iron, options) = StackModel::fem_parts(v)?;
+        StackFem::new(geometry, materials, iron, options, &self.topologies)
+    }
+
+    fn check_fem(&self, v: &[f64]) -> Result<(), String> {
+        let describe = |e: FemError| {
+            format!(
+                "b_over_a={} d_over_c={} e_mm={} f_over_e={} gap_mm={}: {e}",
+                v[0], v[1], v[2], v[3], v[4]
+            )
+        };
+        let model = self.fem_model(v).map_err(describe)?;
+        model.check(v[4] * MM).map_err(describe)
+    }
+
+    fn evaluate_fem(&self, v: &[f64], out: &mut [f64]) -> Status {
+        let model = match self.fem_model(v) {
+            Ok(model) => model,
+            Err(e) => return Status::Failed(e.to_string()),
+        };
+        let report: StackFemReport = match model.evaluate(v[4] * MM, v[5]) {
+            Ok(report) => report,
+            Err(e) => return Status::Failed(e.to_string()),
+        };
+        let (geometry, materials) = StackModel::parts(v);
+        let winding = model.winding();
+        let resistance = winding.resistance();
+        let imax = materials.max_current;
+        out[0] = report.force.value;
+        out[1] = report.f0.value;
+        out[2] = report.k1.value;
+        out[3] = report.k2.value;
+        out[4] = report.force_variation.value;
+        out[8] = winding.turns;
+        out[9] = resistance;
+        out[10] = report.coil_inductance;
+        out[11] = report.coil_inductance / resistance;
+        out[12] = 2.0 * resistance * imax * imax;
+        out[13] = report.magnet_mass;
+        out[14] = report.copper_mass;
+        let mass = report.magnet_mass + report.copper_mass + report.iron_mass;
+        out[15] = mass;
+        out[16] = report.force_variation.value / mass;
+        out[17] = report.iron_mass;
+        out[18] = report.force.error;
+        out[19] = report.f0.error;
+        out[20] = report.force_variation.error;
+        out[21] = report.force_plane;
+        out[22] = report.newton_iterations as f64;
+        out[23] = report.iron_flux_density_max;
+        if v[at::EQUILIBRIUM] == 0.0 {
+            return Status::Note("equilibrium_off");
+        }
+        // start from the analytic configuration-1 equilibrium of the same stack, if any
+        let rule = &self.rules[v[17] as usize - 1];
+        let config1 = StackGeometry {
+            iron_ratio: 0.0,
+            ..geometry
+        };
+        let start = StackPair::new(config1, materials, rule)
+            .ok()
+            .and_then(|pair| pair.equilibrium_gap(materials.static_load, materials.search))
+            .unwrap_or(v[4] * MM);
+        match model.equilibrium(materials.static_load, materials.search, start) {
+            Ok(Some(eq)) => {
+                out[5] = eq.gap / MM;
+                out[6] = eq.stiffness;
+                out[7] = eq.natural_frequency;
+                Status::Ok
+            }
+            Ok(None) => Status::Note("no_equilibrium"),
+            Err(e) => Status::Failed(format!("equilibrium: {e}")),
+        }
     }
 
     fn parts(v: &[f64]) -> (StackGeometry, StackMaterials) {
@@ -258,17 +515,37 @@ impl Model for StackModel {
     }
 
     fn check(&self, v: &[f64]) -> Result<(), String> {
-        if v[3] > 0.0 {
-            return Err(format!(
-                "--f-over-e {}: configuration 2 (iron in the magnet) needs the finite-element model (--model fem), which this build does not have; use --f-over-e 0",
-                v[3]
-            ));
-        }
         if v[13] >= v[14] {
             return Err(format!(
                 "--gap-min-mm {} must be below --gap-max-mm {}",
                 v[13], v[14]
             ));
+        }
+        if StackModel::is_fem(v) {
+            return self.check_fem(v);
+        }
+        if v[3] > 0.0 {
+            return Err(format!(
+                "--f-over-e {}: configuration 2 (iron in the magnet) needs --model fem; the analytic model has f/e = 0 only",
+                v[3]
+            ));
+        }
+        for (flag, index, neutral) in [
+            ("--mu-rec", at::MU_REC, 1.0),
+            ("--back-iron-mm", at::BACK_IRON, 0.0),
+            ("--yoke-mm", at::YOKE, 0.0),
+            ("--fem-equilibrium", at::EQUILIBRIUM, 0.0),
+        ] {
+            if v[index] != neutral {
+                return Err(format!(
+                    "{flag} {}: only the finite-element model reads it; add --model fem",
+                    if index == at::EQUILIBRIUM {
+                        "on".to_string()
+                    } else {
+                        v[index].to_string()
+                    }
+                ));
+            }
         }
         let (geometry, materials) = StackModel::parts(v);
         let rule = &self.rules[v[17] as usize - 1];
@@ -283,6 +560,9 @@ impl Model for StackModel {
     }
 
     fn evaluate(&self, v: &[f64], out: &mut [f64]) -> Status {
+        if StackModel::is_fem(v) {
+            return self.evaluate_fem(v, out);
+        }
         let (geometry, materials) = StackModel::parts(v);
         let rule = &self.rules[v[17] as usize - 1];
         let pair = match StackPair::new(geometry, materials, rule) {
@@ -310,6 +590,7 @@ impl Model for StackModel {
         out[14] = r.copper_mass;
         out[15] = r.mass;
         out[16] = r.force_variation_per_kg;
+        out[17] = 0.0;
         if r.equilibrium.is_some() {
             Status::Ok
         } else {

@@ -263,6 +263,17 @@ const P2_OFFSETS: [[(usize, usize); 6]; 2] = [
 ];
 const P1_OFFSETS: [[(usize, usize); 3]; 2] = [[(0, 0), (1, 0), (1, 1)], [(0, 0), (1, 1), (0, 1)]];
 
+/// Checks that `problem` can be meshed with `options` without building the mesh: the problem's
+/// own validation, the options, and every gap between facing bodies against the smallest the
+/// mesh resolves. Cheap: what a sweep runs on every design point before starting.
+pub fn check(problem: &Problem, options: &MeshOptions) -> Result<(), FemError> {
+    options.validate()?;
+    problem.validate()?;
+    let size = problem.size();
+    let h_edge = size / (options.cells_per_size * options.density) / options.edge_ratio;
+    check_gaps(problem, h_edge / 16.0, size)
+}
+
 impl Mesh {
     /// Builds the mesh of `problem` at `level` (0 = coarse, 1 = the default fine level; every
     /// level doubles the cells in each direction).

@@ -561,7 +561,11 @@ impl FemModel {
                 da_dz += lr[c] * dlz[b] * value;
             }
         }
-        let bz = if r > 0.0 { da_dr + a / r } else { 2.0 * da_dr };
-        [-da_dz, bz]
+        if r > 0.0 {
+            [-da_dz, da_dr + a / r]
+        } else {
+            // on the axis B_r vanishes by symmetry and B_z is the limit 2 dA/dr
+            [0.0, 2.0 * da_dr]
+        }
     }
 }

@@ -307,6 +307,14 @@ impl<'c> StackFem<'c> {
             .collect()
     }
 
+    /// Checks that the design at `gap` can be meshed (see [`super::mesh::check`]), without
+    /// solving anything.
+    pub fn check(&self, gap: f64) -> Result<(), FemError> {
+        positive("gap", gap)?;
+        let (problem, _, _) = self.problem(gap);
+        super::mesh::check(&problem, &self.options.mesh)
+    }
+
     /// Evaluates the design at `gap` (m) and coil current `current` (A).
     pub fn evaluate(&self, gap: f64, current: f64) -> Result<StackFemReport, FemError> {
         positive("gap", gap)?;

@@ -1,0 +1,335 @@
+//! `--model fem` on the command line: `hevis force`, `hevis field` and `hevis sweep stack`
+//! against the analytic commands, determinism, and one-line errors with exit status 2.
+
+use assert_cmd::Command;
+
+fn hevis() -> Command {
+    Command::cargo_bin("hevis").expect("the hevis binary is built")
+}
+
+fn stdout_of(args: &[&str]) -> String {
+    let out = hevis().args(args).output().expect("runs");
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8(out.stdout).expect("utf-8")
+}
+
+fn usage_error(args: &[&str], needle: &str) {
+    let out = hevis().args(args).output().expect("runs");
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
+    assert!(
+        err.contains(needle),
+        "{args:?}: expected '{needle}' in: {err}"
+    );
+    let lines: Vec<&str> = err.lines().filter(|l| !l.trim().is_empty()).collect();
+    assert_eq!(lines.len(), 1, "{args:?}: more than one line: {err}");
+}
+
+/// The value of `column` in the first data row of a CSV table.
+fn column(csv: &str, name: &str) -> String {
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    let row: Vec<&str> = lines.next().expect("row").split(',').collect();
+    let k = header
+        .iter()
+        .position(|h| *h == name)
+        .unwrap_or_else(|| panic!("no column {name} in {header:?}"));
+    row[k].to_string()
+}
+
+fn number(csv: &str, name: &str) -> f64 {
+    column(csv, name)
+        .parse()
+        .unwrap_or_else(|_| panic!("{name} in {csv}"))
+}
+
+const LOWER: &str = "magnet:ro_mm=10,h_mm=10,z_mm=-6,j_T=1.3";
+const UPPER: &str = "magnet:ro_mm=10,h_mm=10,z_mm=6,j_T=-1.3";
+
+#[test]
+fn fem_force_and_field_agree_with_the_analytic_commands() {
+    let analytic = number(
+        &stdout_of(&["force", "--lower", LOWER, "--upper", UPPER]),
+        "force_N",
+    );
+    let fem = stdout_of(&[
+        "force", "--model", "fem", "--lower", LOWER, "--upper", UPPER,
+    ]);
+    let f = number(&fem, "force_N");
+    assert!(
+        (f - analytic).abs() < 5e-4 * analytic.abs(),
+        "{f} vs {analytic}"
+    );
+    assert!(number(&fem, "force_err_N") < 5e-4 * analytic.abs());
+    assert!((number(&fem, "force_contour_N") - analytic).abs() < 5e-4 * analytic.abs());
+    assert_eq!(
+        column(&fem, "force_lorentz_N"),
+        "",
+        "the upper body is no coil"
+    );
+    // a coil as the upper body gets its Lorentz force
+    let coil = "coil:ri_mm=12,ro_mm=20,h_mm=8,z_mm=11,turns=300,current_A=2";
+    let source = "magnet:ro_mm=10,h_mm=10,j_T=1.3";
+    let analytic = number(
+        &stdout_of(&["force", "--lower", source, "--upper", coil]),
+        "force_N",
+    );
+    let fem = stdout_of(&[
+        "force", "--model", "fem", "--lower", source, "--upper", coil,
+    ]);
+    assert!((number(&fem, "force_lorentz_N") - analytic).abs() < 5e-4 * analytic.abs());
+    for z in ["0", "7", "12"] {
+        let a = stdout_of(&["field", "--source", source, "--r-mm", "0", "--z-mm", z]);
+        let b = stdout_of(&[
+            "field", "--model", "fem", "--source", source, "--r-mm", "0", "--z-mm", z,
+        ]);
+        let (ba, bb) = (number(&a, "bz_T"), number(&b, "bz_T"));
+        assert!((ba - bb).abs() < 5e-4 * ba.abs(), "z {z}: {bb} vs {ba}");
+        assert_eq!(column(&b, "br_T"), "0.0");
+    }
+}
+
+#[test]
+fn iron_bodies_by_law_or_table() {
+    let dir = tempfile::tempdir().expect("tempdir");
+    let table = dir.path().join("steel.csv");
+    std::fs::write(
+        &table,
+        "h_A_per_m,b_T\n0,0\n150,0.7\n300,1.05\n600,1.3\n1200,1.45\n3000,1.6\n8000,1.74\n20000,1.86\n60000,2.0\n200000,2.2\n",
+    )
+    .expect("write");
+    let magnet = "magnet:ro_mm=10,h_mm=10,z_mm=6,j_T=1.3,mu_rec=1.05";
+    let atan = stdout_of(&[
+        "force",
+        "--model",
+        "fem",
+        "--lower",
+        "iron:ro_mm=30,h_mm=1,z_mm=-0.5,js_T=2,mu_i=1000",
+        "--upper",
+        magnet,
+    ]);
+    let spec = format!("iron:ro_mm=30,h_mm=1,z_mm=-0.5,bh={}", table.display());
+    let tabulated = stdout_of(&[
+        "force", "--model", "fem", "--lower", &spec, "--upper", magnet,
+    ]);
+    for out in [&atan, &tabulated] {
+        let f = number(out, "force_N");
+        assert!(f < -40.0 && f > -50.0, "the plate attracts the magnet: {f}");
+        assert!(number(out, "newton_iterations") <= 12.0);
+    }
+    // a field point next to the saturated plate, with an extra iron body
+    let out = stdout_of(&[
+        "field", "--model", "fem", "--source", magnet, "--body", &spec, "--r-mm", "12", "--z-mm",
+        "-0.5",
+    ]);
+    assert!(
+        number(&out, "br_T").abs() > 1.8,
+        "the plate saturates: {out}"
+    );
+}
+
+#[test]
+fn fem_bad_geometry_and_specs_are_one_line_usage_errors() {
+    let f = |lower: &str, upper: &str| -> Vec<String> {
+        [
+            "force", "--model", "fem", "--lower", lower, "--upper", upper,
+        ]
+        .iter()
+        .map(|s| s.to_string())
+        .collect()
+    };
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (f(LOWER, "magnet:ro_mm=10,h_mm=10,z_mm=3,j_T=1"), "overlap"),
+        (
+            f(LOWER, "magnet:ro_mm=10,h_mm=10,z_mm=4.00001,j_T=1"),
+            "thinner than the mesh can resolve",
+        ),
+        (f("iron:ro_mm=30,h_mm=1", UPPER), "exactly one law"),
+        (
+            f("iron:ro_mm=30,h_mm=1,bh=/nonexistent/steel.csv", UPPER),
+            "cannot read",
+        ),
+        (f("iron:ro_mm=30,h_mm=1,js_T=2,mu_i=0.5", UPPER), "above 1"),
+        (f("rock:ro_mm=30,h_mm=1", UPPER), "unknown body kind 'rock'"),
+    ];
+    for (args, needle) in &cases {
+        let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+        usage_error(&refs, needle);
+    }
+    usage_error(
+        &[
+            "force",
+            "--model",
+            "fem",
+            "--lower",
+            LOWER,
+            "--upper",
+            UPPER,
+            "--domain-mm",
+            "40,-40,8",
+        ],
+        "lies outside the domain",
+    );
+    usage_error(
+        &[
+            "force",
+            "--lower",
+            LOWER,
+            "--upper",
+            UPPER,
+            "--body",
+            "iron:ro_mm=30,h_mm=1,mu_r=100",
+        ],
+        "need --model fem",
+    );
+    usage_error(
+        &[
+            "field",
+            "--model",
+            "fem",
+            "--source",
+            LOWER,
+            "--r-mm",
+            "50",
+            "--z-mm",
+            "1",
+            "--domain-mm",
+            "40,-40,40",
+            "--body",
+            UPPER,
+        ],
+        "the point r_mm=50, z_mm=1 lies outside the domain",
+    );
+}
+
+const FEM_STACK: &[&str] = &[
+    "sweep",
+    "stack",
+    "--model",
+    "fem",
+    "--b-over-a",
+    "0.6",
+    "--d-over-c",
+    "0.0833333333333",
+    "--e-mm",
+    "25",
+    "-q",
+];
+
+#[test]
+fn sweep_stack_fem_runs_configuration_2_and_matches_the_analytic_model_in_configuration_1() {
+    let mut args = FEM_STACK.to_vec();
+    args.extend_from_slice(&["--f-over-e", "list:0,0.105", "--gap-mm", "4"]);
+    let fem = stdout_of(&args);
+    let rows: Vec<&str> = fem.lines().collect();
+    assert_eq!(rows.len(), 3, "{fem}");
+    let header: Vec<&str> = rows[0].split(',').collect();
+    let at = |row: usize, name: &str| -> String {
+        let k = header.iter().position(|h| *h == name).expect(name);
+        rows[row].split(',').nth(k).expect("field").to_string()
+    };
+    let analytic = stdout_of(&[
+        "sweep",
+        "stack",
+        "--b-over-a",
+        "0.6",
+        "--d-over-c",
+        "0.0833333333333",
+        "--e-mm",
+        "25",
+        "--gap-mm",
+        "4",
+        "-q",
+    ]);
+    for name in ["force0_N", "force_variation_N", "k1_N_per_A"] {
+        let (f, a): (f64, f64) = (at(1, name).parse().expect(name), number(&analytic, name));
+        assert!((f - a).abs() < 1e-3 * a.abs(), "{name}: {f} vs {a}");
+    }
+    let f0_config2: f64 = at(2, "force0_N").parse().expect("number");
+    let f0_config1: f64 = at(1, "force0_N").parse().expect("number");
+    assert!(
+        f0_config2 < 0.7 * f0_config1,
+        "iron cuts F0: {f0_config2} vs {f0_config1}"
+    );
+    assert!(at(2, "force0_err_N").parse::<f64>().expect("number") < 1e-3 * f0_config2);
+    assert_eq!(at(2, "status"), "equilibrium_off");
+    assert_eq!(at(2, "equilibrium_gap_mm"), "");
+    assert!(at(2, "newton_iterations").parse::<f64>().expect("number") <= 12.0);
+}
+
+#[test]
+fn sweep_stack_fem_is_deterministic_across_thread_counts() {
+    let mut args = FEM_STACK.to_vec();
+    args.extend_from_slice(&[
+        "--f-over-e",
+        "list:0.05,0.2",
+        "--gap-mm",
+        "list:3,5",
+        "--error-estimate",
+        "off",
+    ]);
+    let mut one = args.clone();
+    one.extend_from_slice(&["--threads", "1"]);
+    let mut two = args.clone();
+    two.extend_from_slice(&["--threads", "2"]);
+    assert_eq!(stdout_of(&one), stdout_of(&two));
+}
+
+#[test]
+fn newton_failure_is_a_failed_point_not_numbers() {
+    let mut args = FEM_STACK.to_vec();
+    args.extend_from_slice(&[
+        "--f-over-e",
+        "0.105",
+        "--newton-max",
+        "1",
+        "--columns",
+        "force_N,force0_N,status",
+    ]);
+    let out = stdout_of(&args);
+    let row = out.lines().nth(1).expect("row");
+    assert!(row.starts_with(",,"), "no numbers: {row}");
+    assert!(row.contains("did not converge"), "{row}");
+}
+
+#[test]
+fn sweep_stack_refuses_fem_inputs_with_the_analytic_model_and_bad_fem_geometry() {
+    let base = [
+        "sweep",
+        "stack",
+        "--b-over-a",
+        "0.6",
+        "--d-over-c",
+        "0.1",
+        "--e-mm",
+        "25",
+        "-q",
+    ];
+    for (extra, needle) in [
+        (
+            &["--f-over-e", "0.1"][..],
+            "--f-over-e 0.1: configuration 2",
+        ),
+        (
+            &["--mu-rec", "1.05"][..],
+            "--mu-rec 1.05: only the finite-element model",
+        ),
+        (
+            &["--back-iron-mm", "1"][..],
+            "--back-iron-mm 1: only the finite-element model",
+        ),
+        (
+            &["--model", "fem", "--gap-mm", "0.001"][..],
+            "thinner than the mesh can resolve",
+        ),
+        (&["--model", "fem", "--iron-mu-i", "1"][..], "--iron-mu-i"),
+    ] {
+        let mut args = base.to_vec();
+        args.extend_from_slice(extra);
+        usage_error(&args, needle);
+    }
+}
