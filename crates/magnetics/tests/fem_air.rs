@@ -253,6 +253,13 @@ fn levels_are_nested() {
     for (k, x) in c.z.lines.iter().enumerate() {
         assert!((f.z.lines[2 * k] - x).abs() <= 1e-12 * x.abs().max(1e-3));
     }
+    // at least two cells of the default level between any two consecutive geometry lines,
+    // so at least two second-order elements across every gap
+    for axis in [&f.r, &f.z] {
+        for w in axis.break_line.windows(2) {
+            assert!(w[1] - w[0] >= 2, "an interval with {} cells", w[1] - w[0]);
+        }
+    }
     // lines on every region edge
     for region in &problem.regions {
         for z in [region.rect.z_min, region.rect.z_max] {
@@ -267,6 +274,26 @@ fn levels_are_nested() {
             .iter()
             .any(|l| (l - region.rect.r_max).abs() < 1e-15));
     }
+}
+
+#[test]
+fn nearby_designs_share_one_topology() {
+    // a sweep over the gap: small changes keep the line counts, so the mesh moves smoothly
+    // and the symbolic factorization is reused
+    let cache = TopologyCache::new();
+    let options = MeshOptions::default();
+    let mut cells = Vec::new();
+    for gap in [0.0020, 0.00201, 0.00203] {
+        let problem = Problem::new(vec![
+            magnet("lower", -0.5 * (H + gap), J),
+            magnet("upper", 0.5 * (H + gap), -J),
+        ]);
+        let fem = FemModel::new(&problem, &options, 1, SolverOptions::default(), &cache)
+            .expect("valid");
+        cells.push(fem.mesh().cells());
+    }
+    assert!(cells.windows(2).all(|w| w[0] == w[1]), "{cells:?}");
+    assert_eq!(cache.len(), 1, "one topology for the three designs");
 }
 
 fn geometry_error(problem: &Problem) -> String {

@@ -11,15 +11,37 @@
 //!   of the weighted formulation, with the axis handled exactly ([`element`] explains how);
 //! - [`bh`]: monotone-spline B-H curves from tables or the analytic atan law, with exact energy;
 //! - [`geometry`]: regions and materials, validated;
-//! - [`mesh`]: the structured graded mesh with lines on every region edge;
+//! - [`mesh`]: the structured graded mesh with lines on every region edge, and its coarse level;
 //! - [`solver`]: assembly, `faer` sparse Cholesky with shared symbolic factorizations,
-//!   Newton-Raphson with exact Jacobian and line search;
-//! - [`post`]: flux density, flux linkage, energy, and forces (weighted Maxwell stress, contour
-//!   stress, Lorentz);
+//!   Newton-Raphson with exact Jacobian and line search, tangent solves;
+//! - [`post`]: flux density (raw and recovered), flux linkage, energy, and forces (weighted
+//!   Maxwell stress and its derivative, contour stress, Lorentz);
 //! - [`study`]: a problem solved on the default mesh and on the coarse mesh of the
-//!   mesh-refinement error estimate;
-//! - [`devices`]: the actuator stack (configurations 1 and 2, back iron, coil yoke) and the
-//!   tubular damper (saturating poles and tube, armature position, coil-by-coil linkage).
+//!   mesh-refinement error estimate, with nested iteration and tangent predictors;
+//! - [`stack`]: the actuator stack (configurations 1 and 2, back iron, coil yoke);
+//! - [`tubular`]: the tubular damper (saturating poles and tube, armature position,
+//!   coil-by-coil flux linkage and force constants).
+//!
+//! # Accuracy (at the default mesh, measured by the tests)
+//! | case | reference | error |
+//! |---|---|---|
+//! | two magnets, r = h = 10 mm, 1.3 T, 2 mm gap: force | analytic kernel | 2e-5 |
+//! | one magnet: on-axis field, inside and up to one height above | analytic kernel | 1.3e-4 |
+//! | magnet and coil: force (stress and Lorentz), coil inductance | analytic kernels | < 5e-4 |
+//! | stack, configuration 1: F0, k1, k2, variation, equilibrium | analytic stack model | < 1e-3 |
+//! | magnet above a saturating 1 mm steel plate: force | scikit-fem, extrapolated | 3e-5 |
+//! | tubular damper: `dF/di_k` against `d lambda_k / dx` | central differences | 2e-3 |
+//!
+//! Every force comes with the mesh-refinement estimate of its error ([`study`]); the tests check
+//! that it brackets the true error within a small factor.
+//!
+//! # Singular cases
+//! The field is singular at the corners of magnets (logarithmically) and of iron (as a power
+//! of the distance): the mesh is graded there, and forces are taken by the weighted stress over
+//! the air, which averages over the corners instead of sampling them; flux densities sampled in
+//! iron near a corner ([`FemModel::iron_flux_density_max`]) depend on the mesh. Point fields
+//! ([`FemModel::field_recovered`]) are accurate inside the zone around the bodies and degrade
+//! towards the far boundary, where the mesh coarsens.
 //!
 //! # Units and signs
 //! SI throughout; forces are z-components on the named body (CONVENTIONS.md).

@@ -107,7 +107,7 @@ pub struct StackFemReport {
     pub force_plane: f64,
     /// Incremental self-inductance of one coil at zero current (H).
     pub coil_inductance: f64,
-    /// The largest number of Newton steps of any case on the default mesh.
+    /// The largest number of Newton steps of any case on either mesh.
     pub newton_iterations: usize,
     /// The largest flux density in any iron part at zero current, sampled at the quadrature points
     /// (T; 0 without iron).

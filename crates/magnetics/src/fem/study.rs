@@ -57,9 +57,11 @@ pub struct Solved {
 }
 
 impl Solved {
-    /// Newton steps on the default mesh.
+    /// Newton steps: the larger count of the two meshes.
     pub fn iterations(&self) -> usize {
-        self.fine.iterations
+        self.fine
+            .iterations
+            .max(self.coarse.as_ref().map_or(0, |c| c.iterations))
     }
 }
 

@@ -115,7 +115,7 @@ pub struct TubularPoint {
     pub tube_flux_density_max: f64,
     /// Largest flux density in the poles (T).
     pub pole_flux_density_max: f64,
-    /// Newton steps on the default mesh.
+    /// Newton steps (the larger count of the default and the coarse mesh).
     pub newton_iterations: usize,
 }
 
@@ -309,7 +309,7 @@ impl<'c> TubularFem<'c> {
             cogging,
             tube_flux_density_max,
             pole_flux_density_max,
-            newton_iterations: solved.fine.iterations,
+            newton_iterations: solved.iterations(),
         })
     }
 
