@@ -1,5 +1,11 @@
-use hevis_magnetics::elliptic::*;
+//! Side-by-side timing of hevis's `cel` and `ellip::cel` on the benchmark's random inputs,
+//! interleaved chunk by chunk and reporting the fastest chunk of each, which is robust to other
+//! load on a shared machine. The criterion benchmark `cargo bench --bench kernels` is the
+//! reference measurement; this is a quick check.
+use hevis_magnetics::elliptic::cel;
+use std::hint::black_box;
 use std::time::Instant;
+
 fn main() {
     let mut x: u64 = 12345;
     let mut rnd = || {
@@ -9,33 +15,37 @@ fn main() {
         (x >> 11) as f64 / (1u64 << 53) as f64
     };
     let n = 4096;
-    let mut v = vec![];
-    for i in 0..n {
-        let kc = 10f64.powf(-2.0 + 2.0 * rnd());
-        let mag = 10f64.powf(-2.0 + 4.0 * rnd());
-        let p = if i % 4 == 0 { -mag } else { mag };
-        v.push((kc, p, 2.0 * rnd() - 1.0, 2.0 * rnd() - 1.0));
-    }
-    for _ in 0..3 {
+    let v: Vec<(f64, f64, f64, f64)> = (0..n)
+        .map(|i| {
+            let mag = 10f64.powf(-2.0 + 4.0 * rnd());
+            (
+                10f64.powf(-2.0 + 2.0 * rnd()),
+                if i % 4 == 0 { -mag } else { mag },
+                2.0 * rnd() - 1.0,
+                2.0 * rnd() - 1.0,
+            )
+        })
+        .collect();
+    let (mut best_h, mut best_e) = (f64::INFINITY, f64::INFINITY);
+    for _ in 0..400 {
         let t = Instant::now();
         let mut acc = 0.0;
-        for _ in 0..200 {
-            for &(a, b, c, d) in &v {
-                acc += cel(std::hint::black_box(a), b, c, d);
-            }
+        for &(a, b, c, d) in &v {
+            acc += cel(black_box(a), b, c, d);
         }
-        let th = t.elapsed().as_secs_f64() / (200.0 * n as f64) * 1e9;
+        black_box(acc);
+        best_h = best_h.min(t.elapsed().as_secs_f64());
         let t = Instant::now();
-        let mut acc2 = 0.0;
-        for _ in 0..200 {
-            for &(a, b, c, d) in &v {
-                acc2 += ellip::cel(std::hint::black_box(a), b, c, d).unwrap_or(0.0);
-            }
+        let mut acc = 0.0;
+        for &(a, b, c, d) in &v {
+            acc += ellip::cel(black_box(a), b, c, d).unwrap_or(0.0);
         }
-        let te = t.elapsed().as_secs_f64() / (200.0 * n as f64) * 1e9;
-        println!(
-            "hevis {th:.2} ns  ellip {te:.2} ns  ratio {:.2}  ({acc} {acc2})",
-            te / th
-        );
+        black_box(acc);
+        best_e = best_e.min(t.elapsed().as_secs_f64());
     }
+    let (h, e) = (best_h / n as f64 * 1e9, best_e / n as f64 * 1e9);
+    println!(
+        "hevis::cel {h:.2} ns, ellip::cel {e:.2} ns, ratio {:.2}",
+        e / h
+    );
 }

@@ -370,28 +370,70 @@ pub fn face_pair_potential(r1: f64, r2: f64, d: f64) -> f64 {
 /// Self-inductance (H) of an air-core coil of `turns` turns spread uniformly over the section
 /// `r_inner..r_outer` by `height` (a current sheet when the radii are equal).
 ///
-/// `L = (mu0 N² / (h² w²)) ∫∫ V(ρ1, ρ2) dρ1 dρ2` over the winding's radial build `w`, with
+/// `L = (mu0 N² / (h² w²)) ∫∫ V(ρ1, ρ2) dρ1 dρ2` over the radial build `w`, with
 /// `V = U1(h) - U1(0)` the coincident-sheet function of [`face_pair_potential`] (for one sheet,
-/// `L = mu0 N² V(R, R, h) / h²`, Lorenz's formula). `V` is symmetric with a kink on the
-/// diagonal, so the square is integrated as twice the triangle `ρ2 < ρ1`, the inner integral
-/// ending on the kink, each with the Gauss-Legendre `rule`.
-pub fn coil_self_inductance(
-    r_inner: f64,
-    r_outer: f64,
-    height: f64,
-    turns: f64,
-    rule: &GaussLegendre,
-) -> f64 {
+/// `L = mu0 N² V(R, R, h) / h²`, which is Lorenz's formula). `V` is symmetric with a
+/// `δ² ln δ` singularity on the diagonal, so the square is integrated in diagonal coordinates,
+/// `2 ∫_0^w (w - u) ∫_0^1 V(s + u, s) dτ du` with `s = r_i + (w - u) τ`, the offset graded as
+/// `u = w t³` toward the diagonal and `τ = σ^q` along it, both by Gauss-Legendre. The node counts
+/// follow the coil's shape (`n_u` from `h/w`, `n_s` and `q` from `w/r_i`), calibrated against
+/// reference values from Neumann's formula (`tests/data/inductance_reference.csv`) to 1e-10;
+/// typical coils need 36 to 72 evaluations of `V`. Accuracy: at most 2e-11 relative on the
+/// reference coils; very short coils (`h/r` below 1e-2) lose digits to the difference
+/// `U1(h) - U1(0)`, about `eps U1(0) / V`.
+pub fn coil_self_inductance(r_inner: f64, r_outer: f64, height: f64, turns: f64) -> f64 {
     let v = |a: f64, b: f64| face_pair_potential(a, b, height) - face_pair_potential(a, b, 0.0);
     let scale = MU0 * turns * turns / (height * height);
     let width = r_outer - r_inner;
     if width == 0.0 {
         return scale * v(r_outer, r_outer);
     }
-    let triangle = rule.integrate(r_inner, r_outer, |rho1| {
-        rule.integrate(r_inner, rho1, |rho2| v(rho1, rho2))
-    });
-    scale * 2.0 * triangle / (width * width)
+    let n_u = if height >= width {
+        12
+    } else {
+        ((12.0 + 9.0 * (width / height).log10()).ceil() as usize).min(48)
+    };
+    let (n_s, q) = if r_inner == 0.0 || width > 4.0 * r_inner {
+        (
+            if width <= 8.0 * r_inner {
+                10
+            } else if width <= 16.0 * r_inner {
+                12
+            } else {
+                20
+            },
+            2,
+        )
+    } else {
+        let ratio = width / r_inner;
+        let n = [(0.05, 3), (0.2, 4), (0.5, 5), (1.0, 6), (2.0, 7), (4.0, 10)]
+            .iter()
+            .find(|(limit, _)| ratio <= *limit)
+            .map_or(10, |&(_, n)| n);
+        (n, 1)
+    };
+    let (rule_u, rule_s) = (
+        crate::quadrature::shared_rule(n_u),
+        crate::quadrature::shared_rule(n_s),
+    );
+    let mut total = 0.0;
+    for (t, wt) in rule_u.on_interval(0.0, 1.0) {
+        let u = width * t * t * t;
+        let du = 3.0 * width * t * t * wt;
+        let along = width - u;
+        let mut inner = 0.0;
+        for (sigma, ws) in rule_s.on_interval(0.0, 1.0) {
+            let (tau, wtau) = if q == 2 {
+                (sigma * sigma, 2.0 * sigma * ws)
+            } else {
+                (sigma, ws)
+            };
+            let s = r_inner + along * tau;
+            inner += wtau * v(s + u, s);
+        }
+        total += du * along * inner;
+    }
+    scale * 2.0 * total / (width * width)
 }
 
 /// `dW/dd`, the derivative of [`face_pair`] with respect to the face separation (m).

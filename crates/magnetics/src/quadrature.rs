@@ -86,6 +86,18 @@ impl GaussLegendre {
     }
 }
 
+/// The `order`-point rule from a table built once per process (orders `1..=MAX_ORDER`), for
+/// kernels that pick their own order and must not rebuild a rule per call.
+pub fn shared_rule(order: usize) -> &'static GaussLegendre {
+    static RULES: std::sync::OnceLock<Vec<GaussLegendre>> = std::sync::OnceLock::new();
+    let rules = RULES.get_or_init(|| {
+        (1..=MAX_ORDER)
+            .map(|n| GaussLegendre::new(n).expect("orders 1..=MAX_ORDER are valid"))
+            .collect()
+    });
+    &rules[order.clamp(1, MAX_ORDER) - 1]
+}
+
 /// `P_n(x)` and `P_n'(x)` by the three-term recurrence.
 fn legendre_and_derivative(n: usize, x: f64) -> (f64, f64) {
     let mut p0 = 1.0;

@@ -443,7 +443,6 @@ impl<'a> StackPair<'a> {
             w.window.outer_radius,
             w.window.length,
             w.turns,
-            self.rule,
         );
         let magnet_volume = core::f64::consts::PI
             * (g.magnet_outer_radius().powi(2) - g.bore_radius().powi(2))

@@ -92,7 +92,9 @@ impl ParamSpec {
                 return Err(bad(format!("N = {n} must be at least 1")));
             }
             if n > 100_000_000 {
-                return Err(bad(format!("N = {n} is above the limit of 100000000 values per input")));
+                return Err(bad(format!(
+                    "N = {n} is above the limit of 100000000 values per input"
+                )));
             }
             usize::try_from(n).map_err(|_| bad(format!("N = {n} is too large")))
         };
