@@ -77,7 +77,8 @@ fn cel_special(kc: f64, p: f64, c: f64, s: f64) -> f64 {
                 f64::INFINITY.copysign(s)
             };
         }
-        return cel(1.0 / kc, 1.0 / p, s, c) / (kc * p);
+        // Divide in two steps: kc p can overflow when the value itself does not.
+        return cel(1.0 / kc, 1.0 / p, s, c) / kc / p;
     }
     if kc == 0.0 {
         if s != 0.0 {
@@ -105,29 +106,36 @@ fn cel_special(kc: f64, p: f64, c: f64, s: f64) -> f64 {
 
 /// `∫_0^1 du / (1 - (1 - p) u²)` (principal value for `p < 0`), the `kc = 0, s = 0` limit.
 fn cos_over_quadratic(p: f64) -> f64 {
-    let a = 1.0 - p;
     if p == 0.0 {
-        f64::INFINITY
-    } else if a > 0.0 && p < 0.0 {
-        // pole at u = 1/sqrt(a) inside (0, 1): PV = acoth(q)/q with q = sqrt(a) > 1
-        let q = a.sqrt();
-        0.5 * ((q + 1.0) / (q - 1.0)).ln() / q
-    } else if a > 0.0 {
-        let q = a.sqrt();
+        return f64::INFINITY;
+    }
+    if p > 1.0 {
+        let q = (p - 1.0).sqrt();
+        return q.atan() / q;
+    }
+    if p == 1.0 {
+        return 1.0;
+    }
+    // p < 1: q = sqrt(1 - p). For 0 < p < 1 the integral is atanh(q)/q; for p < 0 (a pole in
+    // (0, 1)) the principal value is acoth(q)/q. Both are ln((1 + q)/sqrt(|p|))/q, which keeps
+    // full precision as p -> 0 (where 1 - q would cancel); near p = 1, atanh(q) is better.
+    let q = (1.0 - p).sqrt();
+    if p > 0.0 && q < 0.5 {
         q.atanh() / q
-    } else if a < 0.0 {
-        let q = (-a).sqrt();
-        q.atan() / q
+    } else if p > 0.0 {
+        ((1.0 + q) / p.sqrt()).ln() / q
     } else {
-        1.0
+        // (1 + q)/sqrt(-p) = 1 + (1 + 1/(q + sqrt(-p)))/sqrt(-p): ln_1p keeps p -> -∞ exact.
+        let root = (-p).sqrt();
+        ((1.0 + 1.0 / (q + root)) / root).ln_1p() / q
     }
 }
 
 /// The iteration stops once `δ = ((g - k)/(g + k))² <= DELTA_MAX`, where `g`, `k` are the
-/// scaled arithmetic and geometric means: the finish below is exact to `O(δ³)`, so this is
-/// below `2e-17` relative. (Bulirsch's own finish is exact to `O(δ)` and needs two more
-/// square roots for typical moduli.)
-const DELTA_MAX: f64 = 2.5e-6;
+/// scaled arithmetic and geometric means: the finish is exact to `O(δ⁴)` (the next term is
+/// `35 δ⁴/128` of the integral's scale), so this is below `1e-17` relative. Bulirsch's own
+/// finish is exact to `O(δ)` and needs two or three more square roots for typical moduli.
+const DELTA_MAX: f64 = 2.0e-4;
 
 /// A safety bound on Landen steps; the slowest modulus, `kc = 1e-300`, needs 9.
 const MAX_STEPS: usize = 64;
@@ -153,14 +161,16 @@ impl Lane {
             (pp, c, s * r, r)
         } else {
             // Principal value: Bulirsch's transformation to the positive characteristic
-            // (kc² - p) / (1 - p).
+            // P = (kc² - p) / (1 - p), with C = (c - s)/(1 - p) and, after the prelude,
+            // S/sqrt(P) = (c kc² - s) / ((1 - p) sqrt(P)). Bulirsch writes the last as
+            // -(1 - kc²)(s - c p)/((1 - p)² sqrt(P)) + C sqrt(P), a difference that cancels to
+            // nothing when s ≈ c kc² and loses all digits for p -> -∞; the two are equal.
             let f = kc * kc;
-            let q = (1.0 - f) * (s - c * p);
             let inv_g = 1.0 / (1.0 - p);
             let pp = ((f - p) * inv_g).sqrt();
             let r = 1.0 / pp;
             let cc = (c - s) * inv_g;
-            (pp, cc, -q * inv_g * inv_g * r + cc * pp, r)
+            (pp, cc, (c * f - s) * inv_g * r, r)
         };
         Lane::first_step(kc, pp, cc, ss, r)
     }
@@ -205,24 +215,31 @@ impl Lane {
     /// The value once the means agree to `δ = ((g - k)/em)²`, `em = g + k`.
     ///
     /// At that point the remaining integral is exactly `cel(sqrt(1 - δ), P, C, S)` with
-    /// `sqrt(P) = pp/em`, `C = cc/em`, `S = ss pp/em³`; expanding
-    /// `1/sqrt(1 - δ sin²) = 1 + δ sin²/2 + 3 δ² sin⁴/8 + ...` and integrating each term in
-    /// closed form gives, with `u = 1/(em + pp)`,
-    /// `(pi/(2 em)) [(ss + cc em) u + (δ/4)(cc + (ss - cc pp)(pp + 2 em) u²)
-    ///  + (3δ²/64)(3 cc + (ss - cc pp)(3 pp² + 9 pp em + 8 em²) u³)]`.
+    /// `sqrt(P) = pp/em`, `C = cc/em`, `S = ss pp/em³`. Expanding
+    /// `1/sqrt(1 - δ sin²) = Σ_j binom(2j, j) (δ sin²/4)^j` and integrating each term in closed
+    /// form gives, with `u = 1/(em + pp)`, `y = em u` (so `pp u = 1 - y`) and `a = ss u`,
+    /// `(pi/(2 em)) [a + cc y + (δ/4)(cc y² + a (1 + y)) + (3δ²/64)(cc y² (1 + 2y) + a (3 + 3y + 2y²))
+    ///  + (5δ³/256)(cc y² (1 + 2y + 2y²) + a (5 + 5y + 4y² + 2y³))]`,
+    /// every bracket a sum of like-signed products (the identity `pp u + y = 1` has been used
+    /// to remove the cancellations a direct expansion has for large `pp`).
     #[inline(always)]
     fn finish(&self, em: f64, g_minus_k: f64) -> f64 {
         let Lane { pp, cc, ss } = *self;
-        let w = 1.0 / (em * (em + pp));
+        let den = em + pp;
+        let w = 1.0 / (em * den);
         let u = em * w;
-        let inv_em = (em + pp) * w;
+        let y = em * u;
+        let inv_em = den * w;
         let t = g_minus_k * inv_em;
         let delta = t * t;
-        let tail = ss - cc * pp;
-        let first = cc + tail * (pp + 2.0 * em) * u * u;
-        let second = 3.0 * cc + tail * ((3.0 * pp + 9.0 * em) * pp + 8.0 * em * em) * u * u * u;
-        let value = (ss + cc * em) * u + delta * (0.25 * first + delta * (3.0 / 64.0) * second);
-        FRAC_PI_2 * inv_em * value
+        let a = ss * u;
+        let cy2 = cc * y * y;
+        let first = cy2 + a * (1.0 + y);
+        let second = cy2 * (1.0 + 2.0 * y) + a * (3.0 + y * (3.0 + 2.0 * y));
+        let third = cy2 * (1.0 + y * (2.0 + 2.0 * y)) + a * (5.0 + y * (5.0 + y * (4.0 + 2.0 * y)));
+        let tail = delta
+            * (0.25 * first + delta * ((3.0 / 64.0) * second + delta * (5.0 / 256.0) * third));
+        FRAC_PI_2 * inv_em * (a + cc * y + tail)
     }
 }
 
@@ -554,6 +571,7 @@ fn cel_chunk(
     // and park irregular lanes on harmless values (they are recomputed below).
     let mut k0 = [1.0; BATCH_LANES];
     let mut scale = [1.0; BATCH_LANES];
+    let mut scale_p = [1.0; BATCH_LANES];
     let mut pp = [1.0; BATCH_LANES];
     let mut cc = [0.0; BATCH_LANES];
     let mut ss = [0.0; BATCH_LANES];
@@ -579,22 +597,26 @@ fn cel_chunk(
             p[i]
         };
         let (ci, si) = if flip { (s[i], c[i]) } else { (c[i], s[i]) };
-        scale[i] = if flip && !bad { 1.0 / (a * p[i]) } else { 1.0 };
-        // Both branches of the prelude, then a select: no data-dependent branch.
-        let sqrt_pos = pi.abs().sqrt();
+        // 1/(|kc| p) as the reciprocals already formed, applied one after the other (their
+        // product alone can underflow when the value does not).
+        scale[i] = if flip && !bad { k } else { 1.0 };
+        scale_p[i] = if flip && !bad { pi } else { 1.0 };
+        // Both branches of the prelude (see `Lane::start`), then a select: no data-dependent
+        // branch.
         let f = k * k;
-        let q = (1.0 - f) * (si - ci * pi);
         let inv_g = 1.0 / (1.0 - pi);
-        let pp_neg = ((f - pi) * inv_g).sqrt();
-        let cc_neg = (ci - si) * inv_g;
         let positive = pi > 0.0;
-        let p0 = if positive { sqrt_pos } else { pp_neg };
+        let p0 = if positive {
+            pi.abs().sqrt()
+        } else {
+            ((f - pi) * inv_g).sqrt()
+        };
         let r = 1.0 / p0;
-        let c0 = if positive { ci } else { cc_neg };
+        let c0 = if positive { ci } else { (ci - si) * inv_g };
         let s0 = if positive {
             si * r
         } else {
-            -q * inv_g * inv_g * r + cc_neg * pp_neg
+            (ci * f - si) * inv_g * r
         };
         let g = k * r;
         pp[i] = p0 + g;
@@ -632,7 +654,7 @@ fn cel_chunk(
             cc: cc[i],
             ss: ss[i],
         };
-        out[i] = scale[i] * lane.finish(em[i], g[i] - k[i]);
+        out[i] = lane.finish(em[i], g[i] - k[i]) * scale[i] * scale_p[i];
     }
     for i in 0..BATCH_LANES {
         if irregular[i] {
