@@ -26,6 +26,14 @@ fn main() {
             )
         })
         .collect();
+    let (kc, p, c, s): (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) = (
+        v.iter().map(|x| x.0).collect(),
+        v.iter().map(|x| x.1).collect(),
+        v.iter().map(|x| x.2).collect(),
+        v.iter().map(|x| x.3).collect(),
+    );
+    let mut out = vec![0.0; n];
+    let mut best_b = f64::INFINITY;
     let (mut best_h, mut best_e) = (f64::INFINITY, f64::INFINITY);
     for _ in 0..400 {
         let t = Instant::now();
@@ -42,10 +50,12 @@ fn main() {
         }
         black_box(acc);
         best_e = best_e.min(t.elapsed().as_secs_f64());
+        let t = Instant::now();
+        hevis_magnetics::elliptic::cel_batch(black_box(&kc), &p, &c, &s, &mut out);
+        black_box(&out);
+        best_b = best_b.min(t.elapsed().as_secs_f64());
     }
+    let b = best_b / n as f64 * 1e9;
     let (h, e) = (best_h / n as f64 * 1e9, best_e / n as f64 * 1e9);
-    println!(
-        "hevis::cel {h:.2} ns, ellip::cel {e:.2} ns, ratio {:.2}",
-        e / h
-    );
+    println!("hevis::cel {h:.2} ns, ellip::cel {e:.2} ns, ratio {:.2}; cel_batch {b:.2} ns per element, ratio {:.2}", e / h, e / b);
 }

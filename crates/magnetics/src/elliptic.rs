@@ -342,12 +342,47 @@ pub(crate) fn cel_pairs_wide<const W: usize>(
     (out_a, out_b)
 }
 
+/// Below this modulus the iteration needs more than three steps to reach [`DELTA_MAX`].
+const THREE_STEP_MIN_KC: f64 = 0.004;
+
 /// The iteration for `0 < kc <= 1` and finite nonzero `p`.
+///
+/// For `kc >= THREE_STEP_MIN_KC` (three steps always suffice there) it runs exactly three
+/// steps with a branch-free prelude: a data-dependent step count or characteristic sign would
+/// cost a mispredicted branch per call, more than the spare step on moduli that converge sooner
+/// (the means stay equal, the finish sees `δ = 0`).
 #[inline(always)]
 fn cel_core(kc: f64, p: f64, c: f64, s: f64) -> f64 {
-    let mut lanes = [Lane::start(kc, p, c, s)];
-    let (em, gk) = landen(kc, &mut lanes);
-    lanes[0].finish(em, gk)
+    let f = kc * kc;
+    let inv_g = 1.0 / (1.0 - p);
+    let positive = p > 0.0;
+    let x = if positive { p } else { (f - p) * inv_g };
+    let pp = x.sqrt();
+    let r = 1.0 / pp;
+    let cc = if positive { c } else { (c - s) * inv_g };
+    let ss = if positive {
+        s * r
+    } else {
+        (c * f - s) * inv_g * r
+    };
+    let mut lane = Lane::first_step(kc, pp, cc, ss, r);
+    if kc < THREE_STEP_MIN_KC {
+        let mut lanes = [lane];
+        let (em, gk) = landen(kc, &mut lanes);
+        return lanes[0].finish(em, gk);
+    }
+    let mut k = kc;
+    let mut g = 1.0;
+    let mut em = 1.0 + kc;
+    let mut kk = kc;
+    for _ in 0..3 {
+        k = 2.0 * kk.sqrt();
+        kk = k * em;
+        lane.step(kk);
+        g = em;
+        em += k;
+    }
+    lane.finish(em, g - k)
 }
 
 /// The integrals of several lanes of one modulus `0 < kc <= 1` from one shared iteration.
