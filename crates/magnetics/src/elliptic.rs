@@ -182,6 +182,19 @@ impl Lane {
         Lane::first_step(kc, sqrt_p, c, s * r, r)
     }
 
+    /// [`Lane::positive`] with `1/sqrt(p)` supplied (callers sharing one characteristic among
+    /// several moduli form it once).
+    #[inline(always)]
+    pub(crate) fn positive_with_reciprocal(
+        kc: f64,
+        sqrt_p: f64,
+        inv_sqrt_p: f64,
+        c: f64,
+        s: f64,
+    ) -> Lane {
+        Lane::first_step(kc, sqrt_p, c, s * inv_sqrt_p, inv_sqrt_p)
+    }
+
     /// A lane whose state after the first step the caller computed exactly from the geometry
     /// (where the generic step would cancel): for `p = 1` that state is
     /// `pp = 1 + kc, cc = c + s, ss = 2 (s + c kc)`.
@@ -306,13 +319,15 @@ pub(crate) fn cel_pairs_wide<const W: usize>(
         for i in 0..W {
             k[i] = 2.0 * kk[i].sqrt();
             kk[i] = k[i] * em[i];
-            let ra = 1.0 / pa[i];
+            // One division for both lanes' reciprocals.
+            let both = 1.0 / (pa[i] * pb[i]);
+            let ra = pb[i] * both;
+            let rb = pa[i] * both;
             let fa = ca[i];
             ca[i] += sa[i] * ra;
             let ga = kk[i] * ra;
             sa[i] = 2.0 * (sa[i] + fa * ga);
             pa[i] += ga;
-            let rb = 1.0 / pb[i];
             let fb = cb[i];
             cb[i] += sb[i] * rb;
             let gb = kk[i] * rb;

@@ -40,13 +40,13 @@
 //! digits (`tests/data/field_cylinder.csv`), at points `1e-9` radius from the axis, `1e-6` radius
 //! from the faces and side surface, and out to `1e4` radii.
 
-use crate::elliptic::cel_p1_cos2_minus_sin2;
+use crate::elliptic::{cel_p1_cos2_minus_sin2, cel_pairs_wide, Lane};
 use crate::quadrature::GaussLegendre;
 use crate::{Body, MU0};
 use core::f64::consts::FRAC_1_PI;
 
 /// Beyond this many bounding radii the field is summed from its multipole expansion.
-pub const FAR_FIELD_RADII: f64 = 3.0;
+pub const FAR_FIELD_RADII: f64 = 5.0;
 
 /// `(B_r, B_z)` in tesla of a solid cylinder with axial polarization `polarization` (T), radius
 /// `radius` (m) and height `height` (m), centred at the origin, at radius `r` and height `z` (m).
@@ -174,11 +174,55 @@ fn unit_cylinder_field(a: f64, b: f64, r: f64, z: f64) -> (f64, f64) {
     if distance_sq > FAR_FIELD_RADII * FAR_FIELD_RADII * bounding_sq {
         return multipole_field(a, b, r, z);
     }
+    let faces = [z + b, z - b];
+    let sum = a + r;
+    let diff = a - r;
+    let mut kc = [1.0; 2];
+    let mut alpha = [0.0; 2];
+    let mut beta = [0.0; 2];
+    let mut lane_r = [Lane::stepped(1.0, 0.0, 0.0); 2];
+    let mut lane_z = [Lane::stepped(1.0, 0.0, 0.0); 2];
+    // On the side surface γ = 0: C(k, 0, 1, 0) = K(k) = C(k, 1, 1, 1), the mean of both sides.
+    let gamma = diff / sum;
+    let (q, s) = if gamma == 0.0 {
+        (1.0, 1.0)
+    } else {
+        (gamma.abs(), gamma)
+    };
+    let inv_q = 1.0 / q;
+    for i in 0..2 {
+        let zf = faces[i];
+        let sum_sq = zf * zf + sum * sum;
+        let diff_sq = zf * zf + diff * diff;
+        if diff_sq == 0.0 {
+            return edge_field(a, b, r, z);
+        }
+        let inv_den = 1.0 / sum_sq.sqrt();
+        alpha[i] = a * inv_den;
+        beta[i] = zf * inv_den;
+        let k = diff_sq.sqrt() * inv_den;
+        kc[i] = k;
+        // The p = 1 integral's first Landen step from the geometry: 1 - kc without cancellation.
+        let one_minus_kc = 4.0 * a * r / (sum_sq * (1.0 + k));
+        lane_r[i] = Lane::stepped(1.0 + k, 0.0, -2.0 * one_minus_kc);
+        lane_z[i] = Lane::positive_with_reciprocal(k, q, inv_q, 1.0, s);
+    }
+    let (c_r, c_z) = cel_pairs_wide(kc, lane_r, lane_z);
+    let br = FRAC_1_PI * (alpha[0] * c_r[0] - alpha[1] * c_r[1]);
+    let bz = FRAC_1_PI * a / sum * (beta[0] * c_z[0] - beta[1] * c_z[1]);
+    (br, bz)
+}
+
+/// The field at a point on an edge circle (see the module's singular-geometry policy), face by
+/// face.
+#[cold]
+fn edge_field(a: f64, b: f64, r: f64, z: f64) -> (f64, f64) {
     let (r_plus, z_plus) = face_terms(a, r, z + b);
     let (r_minus, z_minus) = face_terms(a, r, z - b);
-    let br = FRAC_1_PI * (r_plus - r_minus);
-    let bz = FRAC_1_PI * a / (a + r) * (z_plus - z_minus);
-    (br, bz)
+    (
+        FRAC_1_PI * (r_plus - r_minus),
+        FRAC_1_PI * a / (a + r) * (z_plus - z_minus),
+    )
 }
 
 /// One end face's contribution `(α C(k, 1, 1, -1), β C(k, γ², 1, γ))` at axial offset `zf`.
@@ -218,7 +262,8 @@ fn face_terms(a: f64, r: f64, zf: f64) -> (f64, f64) {
 fn multipole_field(a: f64, b: f64, r: f64, z: f64) -> (f64, f64) {
     let distance = (r * r + z * z).sqrt();
     let bound = (a * a + b * b).sqrt();
-    let moments = crate::moments::cylinder_moments(a, b, bound);
+    let moments =
+        crate::moments::cylinder_moments(a, b, bound, crate::moments::orders_for(bound / distance));
     let u = z / distance;
     let sin_theta = r / distance;
     let ratio = bound / distance;

@@ -183,9 +183,10 @@ fn face_pairs4(r1: f64, r2: f64, d: [f64; 4]) -> [f64; 4] {
 
 #[cold]
 fn far_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64, scale: f64) -> f64 {
-    use crate::moments::{cylinder_moments, far_force_from_moments};
-    let m1 = cylinder_moments(r1, 0.5 * h1, scale);
-    let m2 = cylinder_moments(r2, 0.5 * h2, scale);
+    use crate::moments::{cylinder_moments, far_force_from_moments, orders_for};
+    let orders = orders_for(scale / dz.abs());
+    let m1 = cylinder_moments(r1, 0.5 * h1, scale, orders);
+    let m2 = cylinder_moments(r2, 0.5 * h2, scale, orders);
     far_force_from_moments(&m1, &m2, scale, dz)
 }
 

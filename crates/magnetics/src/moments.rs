@@ -36,17 +36,19 @@ pub const MAX_ORDER: usize = 79;
 /// Number of odd orders `1, 3, ..., MAX_ORDER`.
 pub const COUNT: usize = MAX_ORDER.div_ceil(2);
 
-/// `mu0 q_l / scale^(l+2)` for odd `l = 2i + 1`, `i < COUNT`, of a body centred at the origin.
-pub fn body_moments(body: &Body, scale: f64) -> [f64; COUNT] {
+/// `mu0 q_l / scale^(l+2)` for the first `orders` odd orders `l = 2i + 1` of a body centred at
+/// the origin (the rest of the array is zero).
+pub fn body_moments(body: &Body, scale: f64, orders: usize) -> [f64; COUNT] {
+    let orders = orders.min(COUNT);
     let (_, _, height, _) = body.extent();
     let half = 0.5 * height / scale;
     let mut out = [0.0; COUNT];
+    let mut radial = [0.0; COUNT];
     match body.radial() {
         Radial::Cylinders { count, items } => {
             for &(radius, j) in &items[..count] {
-                accumulate(&mut out, half, j, |k| {
-                    (radius / scale).powi(2 * k as i32 + 2) / (k + 1) as f64
-                });
+                cylinder_radial(radius / scale, orders, &mut radial);
+                accumulate(&mut out, orders, half, j, &radial);
             }
         }
         Radial::Spread {
@@ -56,38 +58,86 @@ pub fn body_moments(body: &Body, scale: f64) -> [f64; COUNT] {
         } => {
             // ∫ ρ^(2k+2) dρ / (k+1) over the winding, in units of scale^(2k+3).
             let (ri, ro) = (inner / scale, outer / scale);
-            accumulate(&mut out, half, density * scale, |k| {
-                let e = 2 * k as i32 + 3;
-                (ro.powi(e) - ri.powi(e)) / ((2 * k + 3) as f64 * (k + 1) as f64)
-            });
+            let (ri2, ro2) = (ri * ri, ro * ro);
+            let (mut pi, mut po) = (ri2 * ri, ro2 * ro);
+            for (k, slot) in radial.iter_mut().enumerate().take(orders) {
+                *slot = (po - pi) / ((2 * k + 3) as f64 * (k + 1) as f64);
+                pi *= ri2;
+                po *= ro2;
+            }
+            accumulate(&mut out, orders, half, density * scale, &radial);
         }
     }
     out
 }
 
 /// `mu0 q_l / scale^(l+2)` of a unit-polarization solid cylinder of radius `radius` and
-/// half-height `half_height`, centred at the origin.
-pub fn cylinder_moments(radius: f64, half_height: f64, scale: f64) -> [f64; COUNT] {
+/// half-height `half_height`, centred at the origin, for the first `orders` odd orders.
+pub fn cylinder_moments(radius: f64, half_height: f64, scale: f64, orders: usize) -> [f64; COUNT] {
+    let orders = orders.min(COUNT);
     let mut out = [0.0; COUNT];
-    accumulate(&mut out, half_height / scale, 1.0, |k| {
-        (radius / scale).powi(2 * k as i32 + 2) / (k + 1) as f64
-    });
+    let mut radial = [0.0; COUNT];
+    cylinder_radial(radius / scale, orders, &mut radial);
+    accumulate(&mut out, orders, half_height / scale, 1.0, &radial);
     out
 }
 
-/// Adds `2 pi j Σ_k c_lk half^(l-2k) radial(k)` to every odd order (both faces together).
-fn accumulate(out: &mut [f64; COUNT], half: f64, j: f64, radial: impl Fn(usize) -> f64) {
-    for (i, slot) in out.iter_mut().enumerate() {
-        let l = 2 * i + 1;
-        let mut coefficient = 1.0;
-        let mut sum = 0.0;
-        for k in 0..=(l / 2) {
-            sum += coefficient * half.powi((l - 2 * k) as i32) * radial(k);
-            let lk = (l - 2 * k) as f64;
-            coefficient *= -lk * (lk - 1.0) / (4.0 * (k as f64 + 1.0) * (k as f64 + 1.0));
-        }
-        *slot += 2.0 * core::f64::consts::PI * j * sum;
+/// `a^(2k+2) / (k + 1)` for a face disk of (scaled) radius `a`.
+fn cylinder_radial(a: f64, orders: usize, radial: &mut [f64; COUNT]) {
+    let a2 = a * a;
+    let mut power = a2;
+    for (k, slot) in radial.iter_mut().enumerate().take(orders) {
+        *slot = power / (k + 1) as f64;
+        power *= a2;
     }
+}
+
+/// `c_lk = (-1)^k l! / (4^k (k!)² (l - 2k)!)` for `l = 2i + 1`, as `[i][k]`, built once.
+fn harmonic_coefficients() -> &'static [[f64; COUNT]; COUNT] {
+    static TABLE: std::sync::OnceLock<[[f64; COUNT]; COUNT]> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        let mut table = [[0.0; COUNT]; COUNT];
+        for (i, row) in table.iter_mut().enumerate() {
+            let l = 2 * i + 1;
+            let mut coefficient = 1.0;
+            for (k, slot) in row.iter_mut().enumerate().take(i + 1) {
+                *slot = coefficient;
+                let lk = (l - 2 * k) as f64;
+                coefficient *= -lk * (lk - 1.0) / (4.0 * (k as f64 + 1.0) * (k as f64 + 1.0));
+            }
+        }
+        table
+    })
+}
+
+/// Adds `2 pi j Σ_k c_lk half^(l-2k) radial[k]` to the first `orders` odd orders (both faces
+/// together).
+fn accumulate(out: &mut [f64; COUNT], orders: usize, half: f64, j: f64, radial: &[f64; COUNT]) {
+    let c = harmonic_coefficients();
+    // half^(2m+1) for m < orders
+    let mut odd_powers = [0.0; COUNT];
+    let h2 = half * half;
+    let mut power = half;
+    for slot in odd_powers.iter_mut().take(orders) {
+        *slot = power;
+        power *= h2;
+    }
+    for i in 0..orders {
+        let mut sum = 0.0;
+        for k in 0..=i {
+            sum += c[i][k] * odd_powers[i - k] * radial[k];
+        }
+        out[i] += 2.0 * core::f64::consts::PI * j * sum;
+    }
+}
+
+/// Odd orders needed for `ratio^(2i)` to fall below `1e-18` (ratio < 1), capped at [`COUNT`].
+pub fn orders_for(ratio: f64) -> usize {
+    let per_order = -(ratio * ratio).log10();
+    if !(per_order > 0.0) {
+        return COUNT;
+    }
+    ((18.0 / per_order).ceil() as usize + 2).min(COUNT)
 }
 
 /// The bounding-sphere radius of a body about its centre.
@@ -100,9 +150,10 @@ pub fn bounding_radius(body: &Body) -> f64 {
 /// `|dz| > R1 + R2` (bounding radii), accurate to rounding beyond twice that.
 pub fn far_force(first: &Body, second: &Body, dz: f64) -> f64 {
     let scale = bounding_radius(first) + bounding_radius(second);
+    let orders = orders_for(scale / dz.abs());
     far_force_from_moments(
-        &body_moments(first, scale),
-        &body_moments(second, scale),
+        &body_moments(first, scale, orders),
+        &body_moments(second, scale, orders),
         scale,
         dz,
     )
@@ -118,10 +169,16 @@ pub fn far_force_from_moments(m1: &[f64; COUNT], m2: &[f64; COUNT], scale: f64, 
     let mut total = 0.0;
     let mut x_power = x * x; // x^(l + l') for l + l' = 2
     for order in 0..(COUNT * 2 - 1) {
+        let total_order = 2 * order + 2;
+        let first = order.saturating_sub(COUNT - 1);
+        // (L+1) C(L, l) along the shell l + l' = L, stepping l by 2.
+        let mut weight = ratio_of_factorials(2 * first + 1, total_order - 2 * first - 1);
         let mut shell = 0.0;
-        for i in order.saturating_sub(COUNT - 1)..=order.min(COUNT - 1) {
+        for i in first..=order.min(COUNT - 1) {
             let j = order - i;
-            shell -= m1[i] * m2[j] * ratio_of_factorials(2 * i + 1, 2 * j + 1);
+            shell -= m1[i] * m2[j] * weight;
+            let (l, lp) = ((2 * i + 1) as f64, (2 * j + 1) as f64);
+            weight *= lp * (lp - 1.0) / ((l + 1.0) * (l + 2.0));
         }
         shell *= x_power;
         total += shell;
@@ -167,7 +224,7 @@ mod tests {
             z_center: 0.0,
             polarization: 1.3,
         });
-        let m = body_moments(&body, 1.0);
+        let m = body_moments(&body, 1.0, COUNT);
         // mu0 q_1 = mu0 m = J pi a² h
         let want = 1.3 * core::f64::consts::PI * 1e-4 * 0.02;
         assert!((m[0] - want).abs() <= 1e-15 * want);
@@ -209,7 +266,7 @@ mod tests {
             turns: 100.0,
             current: 1.0,
         });
-        let m = body_moments(&coil, 0.03);
+        let m = body_moments(&coil, 0.03, COUNT);
         let rule = crate::quadrature::GaussLegendre::new(32).unwrap();
         let density = MU0 * 100.0 / (0.01 * 0.01);
         for (i, &mi) in m.iter().enumerate().take(6) {
@@ -221,7 +278,7 @@ mod tests {
                     z_center: 0.0,
                     polarization: density,
                 });
-                body_moments(&sheet, 0.03)[i]
+                body_moments(&sheet, 0.03, COUNT)[i]
             });
             assert!(
                 (mi - sheets).abs() <= 1e-13 * sheets.abs(),
