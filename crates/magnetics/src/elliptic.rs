@@ -151,30 +151,6 @@ pub(crate) struct Lane {
 }
 
 impl Lane {
-    /// The prelude (which maps any nonzero `p` onto a positive characteristic) and the first
-    /// Landen step, for `0 < kc <= 1`.
-    #[inline(always)]
-    fn start(kc: f64, p: f64, c: f64, s: f64) -> Lane {
-        let (pp, cc, ss, r) = if p > 0.0 {
-            let pp = p.sqrt();
-            let r = 1.0 / pp;
-            (pp, c, s * r, r)
-        } else {
-            // Principal value: Bulirsch's transformation to the positive characteristic
-            // P = (kc² - p) / (1 - p), with C = (c - s)/(1 - p) and, after the prelude,
-            // S/sqrt(P) = (c kc² - s) / ((1 - p) sqrt(P)). Bulirsch writes the last as
-            // -(1 - kc²)(s - c p)/((1 - p)² sqrt(P)) + C sqrt(P), a difference that cancels to
-            // nothing when s ≈ c kc² and loses all digits for p -> -∞; the two are equal.
-            let f = kc * kc;
-            let inv_g = 1.0 / (1.0 - p);
-            let pp = ((f - p) * inv_g).sqrt();
-            let r = 1.0 / pp;
-            let cc = (c - s) * inv_g;
-            (pp, cc, (c * f - s) * inv_g * r, r)
-        };
-        Lane::first_step(kc, pp, cc, ss, r)
-    }
-
     /// A lane for `p > 0` given `sqrt(p)`, after its first step.
     #[inline(always)]
     pub(crate) fn positive(kc: f64, sqrt_p: f64, c: f64, s: f64) -> Lane {

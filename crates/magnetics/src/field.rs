@@ -46,7 +46,7 @@ use crate::{Body, MU0};
 use core::f64::consts::FRAC_1_PI;
 
 /// Beyond this many bounding radii the field is summed from its multipole expansion.
-pub const FAR_FIELD_RADII: f64 = 5.0;
+pub const FAR_FIELD_RADII: f64 = 4.0;
 
 /// `(B_r, B_z)` in tesla of a solid cylinder with axial polarization `polarization` (T), radius
 /// `radius` (m) and height `height` (m), centred at the origin, at radius `r` and height `z` (m).

@@ -113,15 +113,31 @@ pub fn coaxial_cylinders_force(
 }
 
 /// Beyond this many times the sum of two bodies' bounding radii, forces come from the
-/// multipole series of [`crate::moments`]: the signed face sum cancels to about
-/// `(distance/size)⁴` ulps there, the series converges like `(1/2)^order`.
+/// multipole series of [`crate::moments`] whenever the signed face sum would lose more than a
+/// few hundred ulps to cancellation (about `d⁴ / (h1 h2 min(R1, R2)²)` of them, which is large for
+/// thin bodies even at moderate distances); the series converges like `(1/2)^order` here.
 pub const FAR_FORCE_FACTOR: f64 = 2.0;
+
+/// Beyond this many times the summed bounding radii the series is used whatever the shapes.
+pub const FAR_FORCE_ALWAYS: f64 = 4.0;
+
+/// Whether two bodies (heights, smaller radius, summed bounding radii) at separation `d` are
+/// better served by the multipole series than by the face sum.
+#[inline]
+fn use_far_series(d: f64, h1: f64, h2: f64, r_min: f64, reach: f64) -> bool {
+    let d = d.abs();
+    if d <= FAR_FORCE_FACTOR * reach {
+        return false;
+    }
+    let d2 = d * d;
+    d > FAR_FORCE_ALWAYS * reach || d2 * d2 > 300.0 * h1 * h2 * r_min * r_min
+}
 
 /// The force of [`coaxial_cylinders_force`] for unit polarizations.
 #[inline]
 fn unit_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64) -> f64 {
     let reach = r1.hypot(0.5 * h1) + r2.hypot(0.5 * h2);
-    if dz.abs() > FAR_FORCE_FACTOR * reach {
+    if use_far_series(dz, h1, h2, r1.min(r2), reach) {
         return far_cylinders_force(r1, h1, r2, h2, dz, reach);
     }
     near_cylinders_force(r1, h1, r2, h2, dz)
@@ -219,7 +235,8 @@ fn ordered_force(first: &Body, second: &Body, rule: &GaussLegendre) -> f64 {
     let (_, _, h2, z2) = second.extent();
     let dz = z2 - z1;
     let reach = crate::moments::bounding_radius(first) + crate::moments::bounding_radius(second);
-    if dz.abs() > FAR_FORCE_FACTOR * reach {
+    let r_min = first.extent().1.min(second.extent().1);
+    if use_far_series(dz, h1, h2, r_min, reach) {
         return crate::moments::far_force(first, second, dz);
     }
     let f = |r1: f64, r2: f64| near_cylinders_force(r1, h1, r2, h2, dz);

@@ -114,8 +114,10 @@ proptest! {
         let h = hr * a;
         let b1 = cylinder_field(a, h, 1.0, r, z + 0.5 * h);
         let b2 = cylinder_field(s * a, s * h, 1.0, s * r, s * (z + 0.5 * h));
+        // Two evaluations, each within 1e-13 of |B| (the face terms of thin disks cancel a few
+        // hundred ulps at a few radii): they agree to twice that.
         let scale = b1.0.hypot(b1.1);
-        prop_assert!((b1.0 - b2.0).abs() <= 1e-13 * scale && (b1.1 - b2.1).abs() <= 1e-13 * scale);
+        prop_assert!((b1.0 - b2.0).abs() <= 2e-13 * scale && (b1.1 - b2.1).abs() <= 2e-13 * scale);
         let f1 = coaxial_cylinders_force(a, h, 1.0, 0.7 * a, h, 1.0, h + z);
         let f2 = coaxial_cylinders_force(s * a, s * h, 1.0, 0.7 * s * a, s * h, 1.0, s * (h + z));
         prop_assert!((f2 / (s * s) - f1).abs() <= 1e-12 * f1.abs());
