@@ -258,18 +258,19 @@ fn landen<const N: usize>(kc: f64, lanes: &mut [Lane; N]) -> (f64, f64) {
     (em, g - k)
 }
 
-/// Two integrals for each of `W` moduli at once: lanes `a[i]` and `b[i]` share modulus `kc[i]`
-/// (`0 < kc[i] <= 1`, both already past their first step).
+/// `L` integrals for each of `W` moduli at once: the lanes `lanes[l][i]` share modulus `kc[i]`
+/// (`0 < kc[i] <= 1`, every lane already past its first step).
 ///
 /// The moduli run in lockstep, struct-of-arrays, until the slowest has converged, so the
 /// compiler vectorizes across them; a converged modulus takes the extra steps harmlessly (its
-/// means stay equal and the finish sees `δ = 0`).
+/// means stay equal and the finish sees `δ = 0`). Each step forms the `L` reciprocals of one
+/// modulus from a single division of their product (divisions, not multiplications, bound
+/// this loop's throughput).
 #[inline(always)]
-pub(crate) fn cel_pairs_wide<const W: usize>(
+pub(crate) fn cel_wide<const W: usize, const L: usize>(
     kc: [f64; W],
-    a: [Lane; W],
-    b: [Lane; W],
-) -> ([f64; W], [f64; W]) {
+    lanes: [[Lane; W]; L],
+) -> [[f64; W]; L] {
     let mut k = kc;
     let mut g = [1.0; W];
     let mut em = [0.0; W];
@@ -277,11 +278,13 @@ pub(crate) fn cel_pairs_wide<const W: usize>(
     for i in 0..W {
         em[i] = 1.0 + kc[i];
     }
-    let (mut pa, mut ca, mut sa) = ([0.0; W], [0.0; W], [0.0; W]);
-    let (mut pb, mut cb, mut sb) = ([0.0; W], [0.0; W], [0.0; W]);
-    for i in 0..W {
-        (pa[i], ca[i], sa[i]) = (a[i].pp, a[i].cc, a[i].ss);
-        (pb[i], cb[i], sb[i]) = (b[i].pp, b[i].cc, b[i].ss);
+    let mut pp = [[0.0; W]; L];
+    let mut cc = [[0.0; W]; L];
+    let mut ss = [[0.0; W]; L];
+    for l in 0..L {
+        for i in 0..W {
+            (pp[l][i], cc[l][i], ss[l][i]) = (lanes[l][i].pp, lanes[l][i].cc, lanes[l][i].ss);
+        }
     }
     for _ in 0..MAX_STEPS {
         let mut pending = false;
@@ -295,42 +298,53 @@ pub(crate) fn cel_pairs_wide<const W: usize>(
         for i in 0..W {
             k[i] = 2.0 * kk[i].sqrt();
             kk[i] = k[i] * em[i];
-            // One division for both lanes' reciprocals.
-            let both = 1.0 / (pa[i] * pb[i]);
-            let ra = pb[i] * both;
-            let rb = pa[i] * both;
-            let fa = ca[i];
-            ca[i] += sa[i] * ra;
-            let ga = kk[i] * ra;
-            sa[i] = 2.0 * (sa[i] + fa * ga);
-            pa[i] += ga;
-            let fb = cb[i];
-            cb[i] += sb[i] * rb;
-            let gb = kk[i] * rb;
-            sb[i] = 2.0 * (sb[i] + fb * gb);
-            pb[i] += gb;
+            let mut product = 1.0;
+            for row in &pp {
+                product *= row[i];
+            }
+            let inverse = 1.0 / product;
+            let mut reciprocal = [inverse; L];
+            for (l, r) in reciprocal.iter_mut().enumerate() {
+                for (m, row) in pp.iter().enumerate() {
+                    if m != l {
+                        *r *= row[i];
+                    }
+                }
+            }
+            for l in 0..L {
+                let f = cc[l][i];
+                cc[l][i] += ss[l][i] * reciprocal[l];
+                let gl = kk[i] * reciprocal[l];
+                ss[l][i] = 2.0 * (ss[l][i] + f * gl);
+                pp[l][i] += gl;
+            }
             g[i] = em[i];
             em[i] += k[i];
         }
     }
-    let mut out_a = [0.0; W];
-    let mut out_b = [0.0; W];
-    for i in 0..W {
-        let gk = g[i] - k[i];
-        out_a[i] = Lane {
-            pp: pa[i],
-            cc: ca[i],
-            ss: sa[i],
+    let mut out = [[0.0; W]; L];
+    for l in 0..L {
+        for i in 0..W {
+            out[l][i] = Lane {
+                pp: pp[l][i],
+                cc: cc[l][i],
+                ss: ss[l][i],
+            }
+            .finish(em[i], g[i] - k[i]);
         }
-        .finish(em[i], gk);
-        out_b[i] = Lane {
-            pp: pb[i],
-            cc: cb[i],
-            ss: sb[i],
-        }
-        .finish(em[i], gk);
     }
-    (out_a, out_b)
+    out
+}
+
+/// Two integrals for each of `W` moduli: [`cel_wide`] with lanes `a` and `b`.
+#[inline(always)]
+pub(crate) fn cel_pairs_wide<const W: usize>(
+    kc: [f64; W],
+    a: [Lane; W],
+    b: [Lane; W],
+) -> ([f64; W], [f64; W]) {
+    let [x, y] = cel_wide(kc, [a, b]);
+    (x, y)
 }
 
 /// Below this modulus the iteration needs more than three steps to reach [`DELTA_MAX`].

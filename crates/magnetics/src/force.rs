@@ -56,8 +56,8 @@
 //! `(distance/size)²` ulps to cancellation far from the bodies (the dipole force falls off
 //! faster than each face term).
 
-use crate::body::{check_disjoint, Body, Radial};
-use crate::elliptic::{cel_lanes, cel_pair_positive, cel_pairs_wide, Lane};
+use crate::body::{check_disjoint, Body, Magnet, Radial};
+use crate::elliptic::{cel_lanes, cel_pair_positive, cel_pairs_wide, cel_wide, Lane};
 use crate::quadrature::GaussLegendre;
 use crate::{GeometryError, MU0};
 
@@ -155,6 +155,76 @@ fn near_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64) -> f64 {
         [dz + half_diff, dz - half_diff, dz + half_sum, dz - half_sum],
     );
     -((w[0] + w[1]) - (w[2] + w[3])) / (2.0 * MU0)
+}
+
+/// [`face_pair`] and its derivative [`face_pair_derivative`] at four separations of one radius
+/// pair: the three integrals of each modulus (the two of `W` and Maxwell's `cel(kc, 1, 1, -1)`,
+/// whose first step is done from the geometry) share one iteration.
+#[inline(always)]
+fn face_pairs_with_slopes4(r1: f64, r2: f64, d: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+    if r1 == 0.0 || r2 == 0.0 {
+        return ([0.0; 4], [0.0; 4]);
+    }
+    let sum = r1 + r2;
+    let diff = r1 - r2;
+    let q = 4.0 * r1 * r2;
+    let parked = Lane::stepped(1.0, 0.0, 0.0);
+    let mut kc = [1.0; 4];
+    let mut over_d3 = [0.0; 4];
+    let mut singular = [false; 4];
+    let (mut a, mut b, mut c) = ([parked; 4], [parked; 4], [parked; 4]);
+    for i in 0..4 {
+        let d_sq = d[i] * d[i];
+        let d3_sq = sum * sum + d_sq;
+        let near = (diff * diff + d_sq).sqrt();
+        singular[i] = near == 0.0;
+        let inv_d3 = 1.0 / d3_sq.sqrt();
+        let k = if singular[i] { 1.0 } else { near * inv_d3 };
+        kc[i] = k;
+        over_d3[i] = inv_d3;
+        a[i] = Lane::positive(k, 1.0, 0.0, 1.0);
+        if diff != 0.0 {
+            b[i] = Lane::positive(k, sum * k / diff.abs(), 1.0, 0.0);
+        }
+        // cel(kc, 1, 1, -1) after its first step: cc = 0, ss = -2 (1 - kc), 1 - kc = m/(1 + kc).
+        let one_minus_kc = q * inv_d3 * inv_d3 / (1.0 + k);
+        c[i] = Lane::stepped(1.0 + k, 0.0, -2.0 * one_minus_kc);
+    }
+    let [ia, ib, ic] = cel_wide(kc, [a, b, c]);
+    let (mut w, mut slope) = ([0.0; 4], [0.0; 4]);
+    for i in 0..4 {
+        if singular[i] {
+            // Touching equal-radius faces: W = 0, W' = +∞ (W ~ d ln d).
+            slope[i] = f64::INFINITY;
+            continue;
+        }
+        w[i] = q * d[i] * over_d3[i] * (ia[i] - ib[i]);
+        slope[i] = -q * over_d3[i] * ic[i];
+    }
+    (w, slope)
+}
+
+/// The axial force (N) on magnet `upper` from magnet `lower` and its derivative (N/m) as
+/// `upper` moves up, from one shared iteration per cylinder pair.
+///
+/// `dF/dz = -(J1 J2/(2 mu0)) Σ s1 s2 W'(d)` with `W' = (2/mu0) M` (Maxwell); the magnetic
+/// spring's stiffness is its negative. Coils are not accepted (their force is linear in current
+/// and follows from [`body_force`]).
+pub fn magnet_pair_force_and_slope(lower: &Magnet, upper: &Magnet) -> (f64, f64) {
+    let dz = upper.z_center - lower.z_center;
+    let half_sum = 0.5 * (lower.height + upper.height);
+    let half_diff = 0.5 * (upper.height - lower.height);
+    let separations = [dz + half_diff, dz - half_diff, dz + half_sum, dz - half_sum];
+    let (mut force, mut slope) = (0.0, 0.0);
+    for (ra, sa) in [(lower.r_outer, 1.0), (lower.r_inner, -1.0)] {
+        for (rb, sb) in [(upper.r_outer, 1.0), (upper.r_inner, -1.0)] {
+            let (w, ws) = face_pairs_with_slopes4(ra, rb, separations);
+            force += sa * sb * ((w[0] + w[1]) - (w[2] + w[3]));
+            slope += sa * sb * ((ws[0] + ws[1]) - (ws[2] + ws[3]));
+        }
+    }
+    let factor = -lower.polarization * upper.polarization / (2.0 * MU0);
+    (factor * force, factor * slope)
 }
 
 /// [`face_pair`] at four separations of one radius pair, the four moduli iterated together.
@@ -385,6 +455,68 @@ pub fn face_pair_potential(r1: f64, r2: f64, d: f64) -> f64 {
     q / (3.0 * d3) * value
 }
 
+/// `V = U1(h) - U1(0)` of [`face_pair_potential`] for four radius pairs at once (all moduli
+/// iterated together, as [`face_pairs4`] does for `W`).
+#[inline(always)]
+fn coincident_sheets4(r1: [f64; 4], r2: [f64; 4], h: f64) -> [f64; 4] {
+    let a2 = h * h;
+    let parked = Lane::stepped(1.0, 0.0, 0.0);
+    let (mut kc_h, mut kc_0) = ([1.0; 4], [1.0; 4]);
+    let (mut a_h, mut b_h, mut a_0) = ([parked; 4], [parked; 4], [parked; 4]);
+    let (mut scale_h, mut scale_0, mut use_b, mut special) =
+        ([0.0; 4], [0.0; 4], [0.0; 4], [f64::NAN; 4]);
+    for i in 0..4 {
+        let sum = r1[i] + r2[i];
+        let diff = r1[i] - r2[i];
+        let q = 4.0 * r1[i] * r2[i];
+        // d = h
+        let d3_sq = sum * sum + a2;
+        let d3 = d3_sq.sqrt();
+        let near = (diff * diff + a2).sqrt();
+        let k = near / d3;
+        kc_h[i] = k;
+        a_h[i] = Lane::stepped(
+            1.0 + k,
+            (q + 3.0 * a2) / d3_sq,
+            2.0 * (3.0 * a2 + q * near / (d3 + near)) / d3_sq,
+        );
+        if diff != 0.0 {
+            b_h[i] = Lane::positive(k, sum * k / diff.abs(), 1.0, 0.0);
+            use_b[i] = 3.0 * a2;
+        }
+        scale_h[i] = q / (3.0 * d3);
+        // d = 0: the second integral carries a factor d² = 0.
+        if diff == 0.0 {
+            special[i] = 2.0 * q * r1[i] / 3.0;
+        } else {
+            let near0 = diff.abs();
+            let k0 = near0 / sum;
+            kc_0[i] = k0;
+            a_0[i] = Lane::stepped(
+                1.0 + k0,
+                q / (sum * sum),
+                2.0 * q * near0 / (sum + near0) / (sum * sum),
+            );
+        }
+        scale_0[i] = q / (3.0 * sum);
+    }
+    let (ah, bh) = cel_pairs_wide(kc_h, a_h, b_h);
+    let (a0, _) = cel_pairs_wide(kc_0, a_0, [parked; 4]);
+    let mut out = [0.0; 4];
+    for i in 0..4 {
+        let sum = r1[i] + r2[i];
+        let d3_sq = sum * sum + a2;
+        let u_h = scale_h[i] * (d3_sq * ah[i] - use_b[i] * bh[i]);
+        let u_0 = if special[i].is_nan() {
+            scale_0[i] * sum * sum * a0[i]
+        } else {
+            special[i]
+        };
+        out[i] = u_h - u_0;
+    }
+    out
+}
+
 /// Self-inductance (H) of an air-core coil of `turns` turns spread uniformly over the section
 /// `r_inner..r_outer` by `height` (a current sheet when the radii are equal).
 ///
@@ -400,11 +532,12 @@ pub fn face_pair_potential(r1: f64, r2: f64, d: f64) -> f64 {
 /// reference coils; very short coils (`h/r` below 1e-2) lose digits to the difference
 /// `U1(h) - U1(0)`, about `eps U1(0) / V`.
 pub fn coil_self_inductance(r_inner: f64, r_outer: f64, height: f64, turns: f64) -> f64 {
-    let v = |a: f64, b: f64| face_pair_potential(a, b, height) - face_pair_potential(a, b, 0.0);
     let scale = MU0 * turns * turns / (height * height);
     let width = r_outer - r_inner;
     if width == 0.0 {
-        return scale * v(r_outer, r_outer);
+        let v = face_pair_potential(r_outer, r_outer, height)
+            - face_pair_potential(r_outer, r_outer, 0.0);
+        return scale * v;
     }
     let n_u = if height >= width {
         12
@@ -434,12 +567,14 @@ pub fn coil_self_inductance(r_inner: f64, r_outer: f64, height: f64, turns: f64)
         crate::quadrature::shared_rule(n_u),
         crate::quadrature::shared_rule(n_s),
     );
+    // Every node (offset u, position s, weight) is gathered and evaluated four at a time.
     let mut total = 0.0;
+    let (mut outer, mut inner, mut weight) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+    let mut filled = 0;
     for (t, wt) in rule_u.on_interval(0.0, 1.0) {
         let u = width * t * t * t;
         let du = 3.0 * width * t * t * wt;
         let along = width - u;
-        let mut inner = 0.0;
         for (sigma, ws) in rule_s.on_interval(0.0, 1.0) {
             let (tau, wtau) = if q == 2 {
                 (sigma * sigma, 2.0 * sigma * ws)
@@ -447,9 +582,24 @@ pub fn coil_self_inductance(r_inner: f64, r_outer: f64, height: f64, turns: f64)
                 (sigma, ws)
             };
             let s = r_inner + along * tau;
-            inner += wtau * v(s + u, s);
+            outer[filled] = s + u;
+            inner[filled] = s;
+            weight[filled] = du * along * wtau;
+            filled += 1;
+            if filled == 4 {
+                let values = coincident_sheets4(outer, inner, height);
+                total += (0..4).map(|i| weight[i] * values[i]).sum::<f64>();
+                filled = 0;
+            }
         }
-        total += du * along * inner;
+    }
+    if filled > 0 {
+        // Pad with copies of the first node at zero weight.
+        for i in filled..4 {
+            (outer[i], inner[i], weight[i]) = (outer[0], inner[0], 0.0);
+        }
+        let values = coincident_sheets4(outer, inner, height);
+        total += (0..4).map(|i| weight[i] * values[i]).sum::<f64>();
     }
     scale * 2.0 * total / (width * width)
 }

@@ -44,10 +44,9 @@
 //! density 7500 kg/m³, copper density 8960 kg/m³, standard gravity 9.80665 m/s².
 
 use crate::body::{Body, Coil, Magnet};
-use crate::force::{body_force, face_pair_derivative};
+use crate::force::{body_force, magnet_pair_force_and_slope};
 use crate::quadrature::GaussLegendre;
 use crate::winding::{self, CoilWindow, TurnsSpec, Winding, WindingError};
-use crate::MU0;
 use thiserror::Error;
 
 /// A stack geometry that cannot be evaluated.
@@ -372,9 +371,10 @@ impl<'a> StackPair<'a> {
 
     /// The zero-current force `F0` (N) and its gap derivative `dF0/dz` (N/m) at `gap`.
     pub fn magnet_force_and_slope(&self, gap: f64) -> (f64, f64) {
-        let [m1, _, m2, _] = self.bodies(gap, 0.0);
-        let f0 = body_force(&m1, &m2, self.rule);
-        (f0, magnet_pair_slope(&m1, &m2))
+        match self.bodies(gap, 0.0) {
+            [Body::Magnet(m1), _, Body::Magnet(m2), _] => magnet_pair_force_and_slope(&m1, &m2),
+            _ => unreachable!("bodies() puts the magnets first and third"),
+        }
     }
 
     /// The gap where the zero-current force carries `load`, searched in `search`.
@@ -466,26 +466,4 @@ impl<'a> StackPair<'a> {
             force_variation_per_kg: force_variation / mass,
         }
     }
-}
-
-/// `dF/dz` (N/m) of the force on magnet `upper` from magnet `lower` as `upper` moves up, from
-/// the analytic face-pair derivative: `dF/dz = -(J1 J2/(2 mu0)) Σ s1 s2 W'(R1, R2, d)`.
-fn magnet_pair_slope(lower: &Body, upper: &Body) -> f64 {
-    let (Body::Magnet(a), Body::Magnet(b)) = (lower, upper) else {
-        return f64::NAN;
-    };
-    let dz = b.z_center - a.z_center;
-    let half_sum = 0.5 * (a.height + b.height);
-    let half_diff = 0.5 * (b.height - a.height);
-    let mut total = 0.0;
-    for (ra, sa) in [(a.r_outer, 1.0), (a.r_inner, -1.0)] {
-        for (rb, sb) in [(b.r_outer, 1.0), (b.r_inner, -1.0)] {
-            let same = face_pair_derivative(ra, rb, dz + half_diff)
-                + face_pair_derivative(ra, rb, dz - half_diff);
-            let opposite = face_pair_derivative(ra, rb, dz + half_sum)
-                + face_pair_derivative(ra, rb, dz - half_sum);
-            total += sa * sb * (same - opposite);
-        }
-    }
-    -a.polarization * b.polarization * total / (2.0 * MU0)
 }
