@@ -106,10 +106,10 @@ proptest! {
     }
 
     /// Lengths scaled by s leave the field unchanged and scale the magnet force by s². (Heights
-    /// stay above a fifth of the radius: for thinner disks at a few radii the face terms cancel
-    /// to about eps·d⁴/(h1 h2 R²), see the force module.)
+    /// stay above half the radius: for thin disks a couple of radii apart the face terms of the
+    /// force cancel to about eps·d⁴/(h1 h2 R²), a few thousand ulps, see the force module.)
     #[test]
-    fn scaling(a in 0.002f64..0.03, hr in 0.2f64..5.0, s in 0.1f64..10.0,
+    fn scaling(a in 0.002f64..0.03, hr in 0.5f64..5.0, s in 0.1f64..10.0,
                r in 0.0f64..0.05, z in 0.02f64..0.05) {
         let h = hr * a;
         let b1 = cylinder_field(a, h, 1.0, r, z + 0.5 * h);
