@@ -42,13 +42,17 @@ fn model_command(model: &dyn Model) -> Command {
     for input in model.inputs() {
         let flag = input.flag();
         let id: &'static str = input.name;
-        cmd = cmd.arg(
-            Arg::new(id)
-                .long(flag.trim_start_matches("--").to_string())
-                .value_name("SPEC")
-                .allow_hyphen_values(true)
-                .help(format!("{} [default: {}]", input.help, input.default)),
-        );
+        let mut arg = Arg::new(id)
+            .long(flag.trim_start_matches("--").to_string())
+            .value_name("SPEC")
+            .allow_hyphen_values(true)
+            .help(format!("{} [default: {}]", input.help, input.default));
+        for &(name, alias) in model.flag_aliases() {
+            if name == input.name {
+                arg = arg.visible_alias(alias);
+            }
+        }
+        cmd = cmd.arg(arg);
     }
     cmd.next_help_heading("Design")
         .arg(Arg::new("sample").long("sample").value_name("lhs|halton|sobol").help("draw --samples points instead of the full factorial grid"))

@@ -205,6 +205,12 @@ pub trait Model: Send + Sync {
         let _ = inputs;
         Ok(())
     }
+    /// Extra spellings of input flags, as `(input name, alias without the dashes)`: for an input
+    /// whose natural flag would give a column that clashes with an output (the damper's
+    /// `--turns` flag is the input `turns_given`, since `turns` is the output column).
+    fn flag_aliases(&self) -> &[(&'static str, &'static str)] {
+        &[]
+    }
     /// Evaluates one design point: `inputs` in the inputs' order and flag units (choice inputs
     /// as indices), `outputs` pre-filled with NaN.
     fn evaluate(&self, inputs: &[f64], outputs: &mut [f64]) -> Status;
