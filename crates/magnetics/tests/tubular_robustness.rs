@@ -167,3 +167,99 @@ proptest! {
         }
     }
 }
+
+/// Valid inputs at the extremes of floating point (each one alone, on the prototype): either
+/// every output is finite or the error says which came out non-finite. Found by driving the
+/// command line with such values, which the domain checks (positive, finite) let through.
+#[test]
+fn extreme_magnitudes_are_finite_or_a_typed_error() {
+    type Edit = fn(&mut TubularDamper, &mut Excitation, f64);
+    let edits: [(&str, Edit, &[f64]); 16] = [
+        (
+            "ratio",
+            |d, _, v| d.magnet_to_pole_ratio = v,
+            &[1e-300, 1e-9, 1e9, 1e300],
+        ),
+        ("pitch", |d, _, v| d.pitch = v, &[1e-300, 1e-9, 1e3, 1e300]),
+        ("scale", |d, _, v| d.scale = v, &[1e-300, 1e-6, 1e6, 1e300]),
+        (
+            "frequency",
+            |_, e, v| e.frequency = v,
+            &[1e-300, 1e-6, 1e6, 1e300],
+        ),
+        (
+            "amplitude",
+            |_, e, v| e.amplitude = v,
+            &[1e-300, 1e-12, 1e3, 1e300],
+        ),
+        ("load", |_, e, v| e.load_resistance = v, &[1e-300, 1e300]),
+        (
+            "conductivity",
+            |d, _, v| d.conductivity = v,
+            &[1e-300, 1e300],
+        ),
+        (
+            "remanence",
+            |d, _, v| d.magnet.remanence = v,
+            &[1e-300, 1e300],
+        ),
+        (
+            "recoil",
+            |d, _, v| d.magnet.recoil_permeability = v,
+            &[1e300],
+        ),
+        (
+            "iron",
+            |d, _, v| d.iron = IronModel::linear(v),
+            &[1.0, 1e300],
+        ),
+        ("return", |d, _, v| d.return_depth = v, &[1e-300, 1e300]),
+        ("fringing", |d, _, v| d.fringing = v, &[1e-300, 1e300]),
+        (
+            "smoothing",
+            |d, _, v| d.flux_profile = FluxProfile::Smoothed { half_width: v },
+            &[1e-300, 1e300],
+        ),
+        ("offset", |d, _, v| d.armature_offset = v, &[-1e300, 1e300]),
+        ("tube", |d, _, v| d.tube_outer_radius = v, &[1e300]),
+        (
+            "alpha",
+            |d, _, v| d.inductance = InductanceModel::Alpha(v),
+            &[1e300],
+        ),
+    ];
+    for (what, edit, values) in edits {
+        for &value in values {
+            for iron in [
+                IronModel::linear(1000.0),
+                IronModel::Atan(AtanBh::default()),
+            ] {
+                for model in [
+                    Model::Lumped,
+                    Model::Dynamic(DynamicOptions {
+                        steps_per_cycle: 64,
+                        cycles: 1,
+                    }),
+                ] {
+                    let mut design = TubularDamper {
+                        iron: iron.clone(),
+                        ..TubularDamper::default()
+                    };
+                    let mut excitation = Excitation {
+                        load_resistance: 3.0,
+                        ..Excitation::default()
+                    };
+                    edit(&mut design, &mut excitation, value);
+                    match evaluate(&design, &excitation, model) {
+                        Ok(e) => {
+                            for (name, v) in Evaluation::COLUMNS.iter().zip(e.values()) {
+                                assert!(v.is_finite(), "{what} = {value:e}: {name} = {v}");
+                            }
+                        }
+                        Err(err) => assert!(!err.to_string().is_empty()),
+                    }
+                }
+            }
+        }
+    }
+}

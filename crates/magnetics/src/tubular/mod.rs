@@ -19,7 +19,9 @@
 //! [`TubularDamper`] holds every design parameter with the thesis prototype as its default
 //! (CONVENTIONS.md); [`evaluate`] maps a design, an [`Excitation`] and a [`Model`] to an
 //! [`Evaluation`] whose fields are the sweep's CSV columns ([`Evaluation::COLUMNS`]). The
-//! lumped model costs well under a microsecond and never touches the time-domain code.
+//! lumped model costs well under a microsecond and never touches the time-domain code. An
+//! evaluation returns finite numbers or an error: valid inputs at the extremes of floating point
+//! whose results overflow are [`DamperError::NotFinite`], naming the column.
 //!
 //! # Scale factor
 //! Every length of the design (radii, pitch, smoothing width, armature offset) is multiplied by
@@ -98,6 +100,17 @@ pub enum DamperError {
     /// A winding that cannot be made.
     #[error(transparent)]
     Winding(#[from] WindingError),
+    /// Valid inputs whose result overflowed or underflowed to a non-finite value (inputs at
+    /// the extremes of floating point, e.g. a scale factor of 1e300 or a frequency of 1e-300).
+    #[error(
+        "{column} came out {value}: the inputs are beyond the range the model's arithmetic holds"
+    )]
+    NotFinite {
+        /// The first output column that is not finite.
+        column: &'static str,
+        /// Its value.
+        value: f64,
+    },
 }
 
 /// Every design parameter of the tubular damper. Lengths in metres at scale 1.
@@ -536,7 +549,7 @@ pub fn evaluate_with(
             workspace,
         )?,
     };
-    Ok(Evaluation {
+    let evaluation = Evaluation {
         bm_t: machine.circuit.magnet_flux_density,
         flux_per_pitch_wb_per_m: machine.circuit.flux_per_pitch,
         kv_v_s_per_m: machine.thesis_voltage_constant(),
@@ -555,5 +568,15 @@ pub fn evaluate_with(
         tube_flux_density_t: machine.circuit.tube_flux_density,
         pole_flux_density_t: machine.circuit.pole_flux_density_max,
         damping_short_thesis_n_s_per_m: machine.thesis_damping_short(omega),
-    })
+    };
+    // Every check above is on the inputs; at the extremes of floating point a valid input can
+    // still overflow or underflow on the way, which must not pass as a number.
+    if let Some((column, value)) = Evaluation::COLUMNS
+        .into_iter()
+        .zip(evaluation.values())
+        .find(|(_, v)| !v.is_finite())
+    {
+        return Err(DamperError::NotFinite { column, value });
+    }
+    Ok(evaluation)
 }
