@@ -502,3 +502,34 @@ fn bad_input_names_the_flag_and_leaves_no_file() {
         assert!(leftovers.is_empty(), "{extra:?} left {leftovers:?}");
     }
 }
+
+#[test]
+fn results_beyond_floating_point_fail_the_point_not_silently() {
+    // Inputs the domain checks accept (positive, finite) can still overflow on the way; the row
+    // then says so in its status and carries no number, instead of an empty cell or "inf".
+    for extra in [
+        ["--scale", "1e300"],
+        ["--freq-hz", "1e300"],
+        ["--conductivity", "1e-300"],
+        ["--smoothing-mm", "1e300"],
+    ] {
+        for model in ["lumped", "dynamic"] {
+            let mut args = extra.to_vec();
+            args.extend_from_slice(&["--model", model, "--steps-per-cycle", "64"]);
+            let text = sweep(&args);
+            let t = Table::parse(&text);
+            let row = &t.rows[0];
+            let status = t.s(row, "status");
+            assert!(status.contains("came out"), "{args:?}: {status}");
+            let status_at = t.columns["status"];
+            for (i, cell) in row.iter().enumerate() {
+                assert!(
+                    i == status_at || cell.parse::<f64>().map_or(true, f64::is_finite),
+                    "{args:?}: {text}"
+                );
+            }
+            assert_eq!(t.s(row, "force_max_N"), "");
+            assert_eq!(t.s(row, "bm_T"), "");
+        }
+    }
+}

@@ -521,10 +521,24 @@ impl Model for DamperSweep {
                 WindingError::WindowTooSmall { .. } | WindingError::Overfilled { .. },
             )) => match design.circuit() {
                 Ok(circuit) => {
-                    out[0] = circuit.magnet_flux_density;
-                    out[1] = circuit.flux_per_pitch;
-                    out[15] = circuit.tube_flux_density;
-                    out[16] = circuit.pole_flux_density_max;
+                    let values = [
+                        (0, circuit.magnet_flux_density),
+                        (1, circuit.flux_per_pitch),
+                        (15, circuit.tube_flux_density),
+                        (16, circuit.pole_flux_density_max),
+                    ];
+                    if let Some(&(column, value)) = values.iter().find(|(_, v)| !v.is_finite()) {
+                        return Status::Failed(
+                            DamperError::NotFinite {
+                                column: Evaluation::COLUMNS[column],
+                                value,
+                            }
+                            .to_string(),
+                        );
+                    }
+                    for (column, value) in values {
+                        out[column] = value;
+                    }
                     Status::Note("winding_does_not_fit")
                 }
                 Err(e) => Status::Failed(e.to_string()),
