@@ -513,10 +513,12 @@ const BATCH_LANES: usize = 8;
 /// [`cel`] over arrays: `out[i] = cel(kc[i], p[i], c[i], s[i])`.
 ///
 /// The inputs are processed in chunks of eight lanes. Each chunk runs the iteration a fixed number
-/// of times, set by the chunk's smallest `kc` (the slowest to converge), with no per-lane branch,
-/// so the compiler vectorizes the chunk; on x86-64 the widest available vector unit is selected at
-/// run time. Lanes outside the iteration's home domain (`kc = 0`, `p = 0`, non-finite inputs) are
-/// recomputed by the scalar [`cel`] after the chunk.
+/// of times, set by the chunk's smallest `kc` (the slowest to converge), with no per-lane branch.
+/// On CPUs with AVX-512 (detected at run time) four chunks run interleaved in 512-bit registers,
+/// with reciprocals and square roots from the hardware estimates refined by Newton's method on
+/// the FMA units (see `elliptic_avx512`); elsewhere the compiler vectorizes the same chunk code.
+/// Lanes outside the iteration's home domain (`kc = 0`, `p = 0`, non-finite inputs) are
+/// recomputed by the scalar [`cel`]. Values agree with [`cel`] to a few ulps.
 ///
 /// # Panics
 /// If the slices do not all have the same length.
@@ -545,7 +547,11 @@ pub fn cel_batch(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out: &mut [f64]) {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
 unsafe fn cel_batch_avx512(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out: &mut [f64]) {
-    cel_batch_generic(kc, p, c, s, out);
+    // SAFETY: this function is entered only on CPUs with AVX-512F.
+    let done = unsafe { crate::elliptic_avx512::cel_chunks(kc, p, c, s, out) };
+    for i in done..out.len() {
+        out[i] = cel(kc[i], p[i], c[i], s[i]);
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -583,7 +589,7 @@ fn lanes(x: &[f64]) -> &[f64; BATCH_LANES] {
 
 /// Landen steps (after the first) that [`landen`] takes for modulus `kc` in `(0, 1]`.
 #[inline(always)]
-fn landen_steps(kc: f64) -> usize {
+pub(crate) fn landen_steps(kc: f64) -> usize {
     let mut k = kc;
     let mut g = 1.0;
     let mut em = 1.0 + kc;

@@ -16,6 +16,8 @@
 
 pub mod body;
 pub mod elliptic;
+#[cfg(target_arch = "x86_64")]
+mod elliptic_avx512;
 pub mod error;
 pub mod field;
 pub mod force;

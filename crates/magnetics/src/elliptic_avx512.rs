@@ -1,0 +1,301 @@
+//! The AVX-512 body of [`crate::elliptic::cel_batch`]: eight lanes per register, and every
+//! square root and reciprocal from the fourteen-bit hardware estimates refined by Newton's
+//! method on the fused multiply-add units.
+//!
+//! Why: the scalar and the plainly vectorized kernels are bound by the divider, which serves
+//! `vsqrtpd`/`vdivpd` at about two cycles per lane; the refined estimates cost about a cycle per
+//! lane of FMA work and leave the divider idle. Each estimate gets two Newton steps (14 -> 28 ->
+//! 56 bits) and a final residual correction computed with an exact FMA residual, which makes
+//! the result correct to within about one unit in the last place (the reference tests hold the
+//! batch to the same 2e-15 bound as the scalar `cel`).
+//!
+//! The algorithm is the scalar one: the branch-free prelude for both signs of `p`, the fold of
+//! `|kc| > 1` onto `1/|kc|`, three Landen steps (or more, for a chunk whose smallest modulus is
+//! below `0.004`), and the third-order finish. Lanes outside the iteration's home domain are
+//! recomputed by the scalar `cel` afterwards.
+
+use core::arch::x86_64::*;
+
+/// Lanes per chunk.
+const LANES: usize = 8;
+
+/// `1/x`, correct to about an ulp.
+#[inline]
+#[target_feature(enable = "avx512f")]
+fn reciprocal(x: __m512d) -> __m512d {
+    let one = _mm512_set1_pd(1.0);
+    let mut r = _mm512_rcp14_pd(x);
+    // r <- r + r (1 - x r), three times (14 -> 28 -> 56 bits, then the rounding residual).
+    for _ in 0..3 {
+        let e = _mm512_fnmadd_pd(x, r, one);
+        r = _mm512_fmadd_pd(r, e, r);
+    }
+    r
+}
+
+/// `1/x` to a couple of ulps (two Newton steps), for the Landen steps' reciprocals, whose
+/// rounding the finish does not amplify.
+#[inline]
+#[target_feature(enable = "avx512f")]
+fn reciprocal_fast(x: __m512d) -> __m512d {
+    let one = _mm512_set1_pd(1.0);
+    let mut r = _mm512_rcp14_pd(x);
+    for _ in 0..2 {
+        let e = _mm512_fnmadd_pd(x, r, one);
+        r = _mm512_fmadd_pd(r, e, r);
+    }
+    r
+}
+
+/// `(sqrt(x), 1/sqrt(x))`, each correct to about an ulp.
+#[inline]
+#[target_feature(enable = "avx512f")]
+fn sqrt_and_rsqrt(x: __m512d) -> (__m512d, __m512d) {
+    {
+        let half = _mm512_set1_pd(0.5);
+        let three_halves = _mm512_set1_pd(1.5);
+        let mut y = _mm512_rsqrt14_pd(x);
+        // y <- y (3/2 - x y²/2), twice: 14 -> 28 -> 56 bits.
+        for _ in 0..2 {
+            let xy = _mm512_mul_pd(x, y);
+            let t = _mm512_fnmadd_pd(_mm512_mul_pd(half, xy), y, three_halves);
+            y = _mm512_mul_pd(y, t);
+        }
+        // s = x y, then one exact-residual Newton step for the square root itself.
+        let s = _mm512_mul_pd(x, y);
+        let residual = _mm512_fnmadd_pd(s, s, x);
+        let s = _mm512_fmadd_pd(_mm512_mul_pd(half, y), residual, s);
+        // And the reciprocal square root from it.
+        let e = _mm512_fnmadd_pd(_mm512_mul_pd(x, y), y, _mm512_set1_pd(1.0));
+        let y = _mm512_fmadd_pd(_mm512_mul_pd(half, y), e, y);
+        (s, y)
+    }
+}
+
+/// Chunks evaluated together: four independent dependency chains keep the FMA units busy
+/// (one chunk alone is bound by the latency of its Newton refinements).
+const CHUNKS: usize = 4;
+
+/// Evaluates whole groups of `CHUNKS` x eight elements; returns how many leading elements were
+/// done (the caller does the rest).
+///
+/// # Safety
+/// The CPU must support AVX-512F.
+#[target_feature(enable = "avx512f")]
+pub(crate) unsafe fn cel_chunks(
+    kc: &[f64],
+    p: &[f64],
+    c: &[f64],
+    s: &[f64],
+    out: &mut [f64],
+) -> usize {
+    let block = LANES * CHUNKS;
+    let whole = out.len() / block * block;
+    let mut at = 0;
+    while at < whole {
+        let load = |x: &[f64]| -> [__m512d; CHUNKS] {
+            // SAFETY: `at + block <= whole <= len` for every slice (checked by the caller).
+            core::array::from_fn(|j| unsafe { _mm512_loadu_pd(x.as_ptr().add(at + j * LANES)) })
+        };
+        let (result, good) = group(load(kc), load(p), load(c), load(s));
+        for (j, r) in result.iter().enumerate() {
+            // SAFETY: as for the loads.
+            unsafe { _mm512_storeu_pd(out.as_mut_ptr().add(at + j * LANES), *r) };
+            // Irregular lanes (kc = 0, p = 0, non-finite inputs) get the scalar kernel.
+            let mut bad = !good[j];
+            while bad != 0 {
+                let i = at + j * LANES + bad.trailing_zeros() as usize;
+                out[i] = crate::elliptic::cel(kc[i], p[i], c[i], s[i]);
+                bad &= bad - 1;
+            }
+        }
+        at += block;
+    }
+    whole
+}
+
+/// `CHUNKS` independent chunks, each step applied to all of them in turn.
+#[inline]
+#[target_feature(enable = "avx512f")]
+fn group(
+    kc: [__m512d; CHUNKS],
+    p: [__m512d; CHUNKS],
+    c: [__m512d; CHUNKS],
+    s: [__m512d; CHUNKS],
+) -> ([__m512d; CHUNKS], [__mmask8; CHUNKS]) {
+    let mut state: [Prelude; CHUNKS] = core::array::from_fn(|j| prelude(kc[j], p[j], c[j], s[j]));
+    let k_min = state
+        .iter()
+        .map(|st| _mm512_reduce_min_pd(st.k))
+        .fold(1.0, f64::min);
+    let steps = if k_min >= 0.004 {
+        3
+    } else {
+        crate::elliptic::landen_steps(k_min)
+    };
+    for _ in 0..steps {
+        for st in state.iter_mut() {
+            step(st);
+        }
+    }
+    (
+        core::array::from_fn(|j| finish(&state[j])),
+        core::array::from_fn(|j| state[j].good),
+    )
+}
+
+/// One chunk's running state.
+#[derive(Clone, Copy)]
+struct Prelude {
+    k: __m512d,
+    pp: __m512d,
+    cc: __m512d,
+    ss: __m512d,
+    kv: __m512d,
+    gv: __m512d,
+    em: __m512d,
+    kk: __m512d,
+    scale_k: __m512d,
+    scale_p: __m512d,
+    /// Lanes inside the iteration's home domain.
+    good: __mmask8,
+}
+
+#[inline]
+#[target_feature(enable = "avx512f")]
+fn prelude(kc: __m512d, p: __m512d, c: __m512d, s: __m512d) -> Prelude {
+    let one = _mm512_set1_pd(1.0);
+    let two = _mm512_set1_pd(2.0);
+    let zero = _mm512_setzero_pd();
+    let a = _mm512_abs_pd(kc);
+    // Park irregular lanes on harmless values; the caller recomputes them.
+    let finite = |x: __m512d| {
+        _mm512_cmp_pd_mask::<_CMP_LT_OQ>(_mm512_abs_pd(x), _mm512_set1_pd(f64::INFINITY))
+    };
+    let good = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(a, zero)
+        & finite(a)
+        & _mm512_cmp_pd_mask::<_CMP_NEQ_OQ>(p, zero)
+        & finite(p)
+        & finite(c)
+        & finite(s);
+    let a = _mm512_mask_blend_pd(good, one, a);
+    let p = _mm512_mask_blend_pd(good, one, p);
+    // |kc| > 1: cel(kc, p, c, s) = cel(1/kc, 1/p, s, c) / kc / p.
+    let flip = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(a, one);
+    // Moduli above one are rare in the kernels' own use: form their reciprocals only when a
+    // chunk has one (a branch per chunk, not per lane).
+    let (inv_a, inv_p) = if flip != 0 {
+        (reciprocal(a), reciprocal(p))
+    } else {
+        (one, one)
+    };
+    let k = _mm512_mask_blend_pd(flip, a, inv_a);
+    let pi = _mm512_mask_blend_pd(flip, p, inv_p);
+    let ci = _mm512_mask_blend_pd(flip, c, s);
+    let si = _mm512_mask_blend_pd(flip, s, c);
+    // Branch-free prelude for both signs of p (see the scalar `cel_core`).
+    let f = _mm512_mul_pd(k, k);
+    let positive = _mm512_cmp_pd_mask::<_CMP_GT_OQ>(pi, zero);
+    let inv_g = reciprocal(_mm512_mask_blend_pd(positive, _mm512_sub_pd(one, pi), one));
+    let x = _mm512_mask_blend_pd(positive, _mm512_mul_pd(_mm512_sub_pd(f, pi), inv_g), pi);
+    let (pp, r) = sqrt_and_rsqrt(x);
+    let cc = _mm512_mask_blend_pd(positive, _mm512_mul_pd(_mm512_sub_pd(ci, si), inv_g), ci);
+    let ss_neg = _mm512_mul_pd(_mm512_mul_pd(_mm512_fmsub_pd(ci, f, si), inv_g), r);
+    let ss = _mm512_mask_blend_pd(positive, ss_neg, _mm512_mul_pd(si, r));
+    // First Landen step, with kk = k.
+    let g = _mm512_mul_pd(k, r);
+    Prelude {
+        k,
+        pp: _mm512_add_pd(pp, g),
+        cc: _mm512_fmadd_pd(ss, r, cc),
+        ss: _mm512_mul_pd(two, _mm512_fmadd_pd(cc, g, ss)),
+        kv: k,
+        gv: one,
+        em: _mm512_add_pd(one, k),
+        kk: k,
+        scale_k: _mm512_mask_blend_pd(flip, one, inv_a),
+        scale_p: _mm512_mask_blend_pd(flip, one, inv_p),
+        good,
+    }
+}
+
+#[inline]
+#[target_feature(enable = "avx512f")]
+fn step(st: &mut Prelude) {
+    let two = _mm512_set1_pd(2.0);
+    // The square root on the divider, which is otherwise idle here, and the reciprocal on the
+    // FMA units: the two run side by side.
+    st.kv = _mm512_mul_pd(two, _mm512_sqrt_pd(st.kk));
+    st.kk = _mm512_mul_pd(st.kv, st.em);
+    let rp = reciprocal_fast(st.pp);
+    let old = st.cc;
+    st.cc = _mm512_fmadd_pd(st.ss, rp, st.cc);
+    let gl = _mm512_mul_pd(st.kk, rp);
+    st.ss = _mm512_mul_pd(two, _mm512_fmadd_pd(old, gl, st.ss));
+    st.pp = _mm512_add_pd(st.pp, gl);
+    st.gv = st.em;
+    st.em = _mm512_add_pd(st.em, st.kv);
+}
+
+/// The third-order finish (see `Lane::finish`).
+#[inline]
+#[target_feature(enable = "avx512f")]
+fn finish(st: &Prelude) -> __m512d {
+    let one = _mm512_set1_pd(1.0);
+    let two = _mm512_set1_pd(2.0);
+    let den = _mm512_add_pd(st.em, st.pp);
+    let w = reciprocal(_mm512_mul_pd(st.em, den));
+    let u = _mm512_mul_pd(st.em, w);
+    let y = _mm512_mul_pd(st.em, u);
+    let inv_em = _mm512_mul_pd(den, w);
+    let t = _mm512_mul_pd(_mm512_sub_pd(st.gv, st.kv), inv_em);
+    let delta = _mm512_mul_pd(t, t);
+    let av = _mm512_mul_pd(st.ss, u);
+    let cy2 = _mm512_mul_pd(st.cc, _mm512_mul_pd(y, y));
+    let first = _mm512_fmadd_pd(av, _mm512_add_pd(one, y), cy2);
+    let second = _mm512_fmadd_pd(
+        av,
+        _mm512_fmadd_pd(
+            y,
+            _mm512_fmadd_pd(two, y, _mm512_set1_pd(3.0)),
+            _mm512_set1_pd(3.0),
+        ),
+        _mm512_mul_pd(cy2, _mm512_fmadd_pd(two, y, one)),
+    );
+    let third = _mm512_fmadd_pd(
+        av,
+        _mm512_fmadd_pd(
+            y,
+            _mm512_fmadd_pd(
+                y,
+                _mm512_fmadd_pd(two, y, _mm512_set1_pd(4.0)),
+                _mm512_set1_pd(5.0),
+            ),
+            _mm512_set1_pd(5.0),
+        ),
+        _mm512_mul_pd(cy2, _mm512_fmadd_pd(y, _mm512_fmadd_pd(two, y, two), one)),
+    );
+    let inner = _mm512_fmadd_pd(
+        delta,
+        _mm512_mul_pd(_mm512_set1_pd(5.0 / 256.0), third),
+        _mm512_mul_pd(_mm512_set1_pd(3.0 / 64.0), second),
+    );
+    let tail = _mm512_mul_pd(
+        delta,
+        _mm512_fmadd_pd(delta, inner, _mm512_mul_pd(_mm512_set1_pd(0.25), first)),
+    );
+    let value = _mm512_add_pd(_mm512_fmadd_pd(st.cc, y, st.ss_u(u)), tail);
+    let result = _mm512_mul_pd(
+        _mm512_mul_pd(_mm512_set1_pd(core::f64::consts::FRAC_PI_2), inv_em),
+        value,
+    );
+    _mm512_mul_pd(_mm512_mul_pd(result, st.scale_k), st.scale_p)
+}
+
+impl Prelude {
+    #[inline]
+    #[target_feature(enable = "avx512f")]
+    fn ss_u(&self, u: __m512d) -> __m512d {
+        _mm512_mul_pd(self.ss, u)
+    }
+}
