@@ -132,6 +132,15 @@ fn bench_field(crit: &mut Criterion) {
         .collect();
     let mut group = crit.benchmark_group("field");
     group.throughput(Throughput::Elements(N as u64));
+    let rs: Vec<f64> = pts.iter().map(|p| p.0).collect();
+    let zs: Vec<f64> = pts.iter().map(|p| p.1).collect();
+    let (mut br, mut bz) = (vec![0.0; N], vec![0.0; N]);
+    group.bench_function("hevis::cylinder_field_batch", |b| {
+        b.iter(|| {
+            field::cylinder_field_batch(0.01, 0.02, 1.3, black_box(&rs), &zs, &mut br, &mut bz);
+            br[N - 1] + bz[N - 1]
+        })
+    });
     group.bench_function("hevis::cylinder_field", |b| {
         b.iter(|| {
             let mut acc = 0.0;

@@ -4,8 +4,9 @@ Generates 1e6 random points (seeded) around a cylinder magnet (radius 10 mm, hei
 polarization 1.3 T along z) and times, in one sitting on one machine:
   * magpylib: magpy.magnet.Cylinder(...).getB(points), one vectorized call, best of 3;
   * hevis: the Rust example `field_timing`, which reads the same points and times
-    hevis_magnetics::field::cylinder_field over them, best of 3, and reports the largest
-    difference to magpylib's values (relative to |B|).
+    hevis_magnetics::field::cylinder_field_batch (the batch API, like getB) and the
+    point-by-point cylinder_field over them, best of 3 each, and reports the largest difference
+    to magpylib's values (relative to |B|).
 Prints the per-point times and their ratio. Usage (from the repository root):
     python3 scripts/peer_magpylib_field.py
 Needs numpy and magpylib (pip install magpylib); builds the example with cargo.
@@ -46,6 +47,8 @@ with tempfile.TemporaryDirectory() as tmp:
         check=True, capture_output=True, text=True,
     ).stdout
 print(out.strip())
-hevis_ns = float(out.split("ns per point")[0].split()[-1])
-print(f"ratio magpylib / hevis per point: {mag_ns / hevis_ns:.1f}x")
+lines = out.strip().splitlines()
+point_ns = float(lines[0].split("ns per point")[0].split()[-1])
+batch_ns = float(lines[1].split("ns per point")[0].split()[-1])
+print(f"ratio magpylib / hevis per point: {mag_ns / batch_ns:.1f}x (batch), {mag_ns / point_ns:.1f}x (point by point)")
 sys.exit(0)

@@ -6,7 +6,7 @@
 use hevis::magnetics::elliptic::{
     cel, cel_batch, ellip_e, ellip_e_kc, ellip_k, ellip_k_kc, ellip_pi, ellip_pi_kc,
 };
-use hevis::magnetics::field::cylinder_field;
+use hevis::magnetics::field::{cylinder_field, cylinder_field_batch};
 
 /// The rows of `tests/data/NAME` as (numbers, region tag).
 fn table(name: &str) -> (Vec<String>, Vec<(Vec<f64>, String)>) {

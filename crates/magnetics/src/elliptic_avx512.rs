@@ -22,7 +22,7 @@ const LANES: usize = 8;
 /// `1/x`, correct to about an ulp.
 #[inline]
 #[target_feature(enable = "avx512f")]
-fn reciprocal(x: __m512d) -> __m512d {
+pub(crate) fn reciprocal(x: __m512d) -> __m512d {
     let one = _mm512_set1_pd(1.0);
     let mut r = _mm512_rcp14_pd(x);
     // r <- r + r (1 - x r), three times (14 -> 28 -> 56 bits, then the rounding residual).
@@ -37,7 +37,7 @@ fn reciprocal(x: __m512d) -> __m512d {
 /// rounding the finish does not amplify.
 #[inline]
 #[target_feature(enable = "avx512f")]
-fn reciprocal_fast(x: __m512d) -> __m512d {
+pub(crate) fn reciprocal_fast(x: __m512d) -> __m512d {
     let one = _mm512_set1_pd(1.0);
     let mut r = _mm512_rcp14_pd(x);
     for _ in 0..2 {
@@ -50,7 +50,7 @@ fn reciprocal_fast(x: __m512d) -> __m512d {
 /// `(sqrt(x), 1/sqrt(x))`, each correct to about an ulp.
 #[inline]
 #[target_feature(enable = "avx512f")]
-fn sqrt_and_rsqrt(x: __m512d) -> (__m512d, __m512d) {
+pub(crate) fn sqrt_and_rsqrt(x: __m512d) -> (__m512d, __m512d) {
     {
         let half = _mm512_set1_pd(0.5);
         let three_halves = _mm512_set1_pd(1.5);
@@ -227,31 +227,42 @@ fn step(st: &mut Prelude) {
     // FMA units: the two run side by side.
     st.kv = _mm512_mul_pd(two, _mm512_sqrt_pd(st.kk));
     st.kk = _mm512_mul_pd(st.kv, st.em);
-    let rp = reciprocal_fast(st.pp);
-    let old = st.cc;
-    st.cc = _mm512_fmadd_pd(st.ss, rp, st.cc);
-    let gl = _mm512_mul_pd(st.kk, rp);
-    st.ss = _mm512_mul_pd(two, _mm512_fmadd_pd(old, gl, st.ss));
-    st.pp = _mm512_add_pd(st.pp, gl);
+    lane_step(&mut st.pp, &mut st.cc, &mut st.ss, st.kk);
     st.gv = st.em;
     st.em = _mm512_add_pd(st.em, st.kv);
 }
 
-/// The third-order finish (see `Lane::finish`).
+/// The third-order finish of a chunk (see `Lane::finish`).
 #[inline]
 #[target_feature(enable = "avx512f")]
 fn finish(st: &Prelude) -> __m512d {
+    let value = finish_lane(st.pp, st.cc, st.ss, st.em, st.gv, st.kv);
+    _mm512_mul_pd(_mm512_mul_pd(value, st.scale_k), st.scale_p)
+}
+
+/// The third-order finish of one lane `(pp, cc, ss)` whose modulus's scaled means ended at
+/// `em = gv + kv` (see `Lane::finish`).
+#[inline]
+#[target_feature(enable = "avx512f")]
+pub(crate) fn finish_lane(
+    pp: __m512d,
+    cc: __m512d,
+    ss: __m512d,
+    em: __m512d,
+    gv: __m512d,
+    kv: __m512d,
+) -> __m512d {
     let one = _mm512_set1_pd(1.0);
     let two = _mm512_set1_pd(2.0);
-    let den = _mm512_add_pd(st.em, st.pp);
-    let w = reciprocal(_mm512_mul_pd(st.em, den));
-    let u = _mm512_mul_pd(st.em, w);
-    let y = _mm512_mul_pd(st.em, u);
+    let den = _mm512_add_pd(em, pp);
+    let w = reciprocal(_mm512_mul_pd(em, den));
+    let u = _mm512_mul_pd(em, w);
+    let y = _mm512_mul_pd(em, u);
     let inv_em = _mm512_mul_pd(den, w);
-    let t = _mm512_mul_pd(_mm512_sub_pd(st.gv, st.kv), inv_em);
+    let t = _mm512_mul_pd(_mm512_sub_pd(gv, kv), inv_em);
     let delta = _mm512_mul_pd(t, t);
-    let av = _mm512_mul_pd(st.ss, u);
-    let cy2 = _mm512_mul_pd(st.cc, _mm512_mul_pd(y, y));
+    let av = _mm512_mul_pd(ss, u);
+    let cy2 = _mm512_mul_pd(cc, _mm512_mul_pd(y, y));
     let first = _mm512_fmadd_pd(av, _mm512_add_pd(one, y), cy2);
     let second = _mm512_fmadd_pd(
         av,
@@ -284,18 +295,22 @@ fn finish(st: &Prelude) -> __m512d {
         delta,
         _mm512_fmadd_pd(delta, inner, _mm512_mul_pd(_mm512_set1_pd(0.25), first)),
     );
-    let value = _mm512_add_pd(_mm512_fmadd_pd(st.cc, y, st.ss_u(u)), tail);
-    let result = _mm512_mul_pd(
+    let value = _mm512_add_pd(_mm512_fmadd_pd(cc, y, av), tail);
+    _mm512_mul_pd(
         _mm512_mul_pd(_mm512_set1_pd(core::f64::consts::FRAC_PI_2), inv_em),
         value,
-    );
-    _mm512_mul_pd(_mm512_mul_pd(result, st.scale_k), st.scale_p)
+    )
 }
 
-impl Prelude {
-    #[inline]
-    #[target_feature(enable = "avx512f")]
-    fn ss_u(&self, u: __m512d) -> __m512d {
-        _mm512_mul_pd(self.ss, u)
-    }
+/// One Landen step of a lane `(pp, cc, ss)` with the modulus's new `kk`.
+#[inline]
+#[target_feature(enable = "avx512f")]
+pub(crate) fn lane_step(pp: &mut __m512d, cc: &mut __m512d, ss: &mut __m512d, kk: __m512d) {
+    let two = _mm512_set1_pd(2.0);
+    let rp = reciprocal_fast(*pp);
+    let old = *cc;
+    *cc = _mm512_fmadd_pd(*ss, rp, *cc);
+    let gl = _mm512_mul_pd(kk, rp);
+    *ss = _mm512_mul_pd(two, _mm512_fmadd_pd(old, gl, *ss));
+    *pp = _mm512_add_pd(*pp, gl);
 }

@@ -20,6 +20,8 @@ pub mod elliptic;
 mod elliptic_avx512;
 pub mod error;
 pub mod field;
+#[cfg(target_arch = "x86_64")]
+mod field_avx512;
 pub mod force;
 pub mod moments;
 pub mod quadrature;
