@@ -3,6 +3,9 @@
 //! The flags of a model are built from its input list, so every model gets the same interface:
 //! one flag per input taking a spec (`0.6`, `lin:A:B:N`, `log:A:B:N`, `list:A,B,C`), plus the
 //! design, output and sharding flags below. With every input constant the command prints one row.
+//! A model's options (presets, shorthands such as `--band-rad-s LO:HI`) supply specs for some of
+//! its inputs: an input's own flag overrides a preset and conflicts with a shorthand. The specs
+//! so resolved, not the options, are what the canonical spec and command line record.
 
 use crate::models;
 use crate::sweep::design::{Design, DesignKind, Sampler};
@@ -12,10 +15,11 @@ use crate::sweep::shard::{self, Manifest, Shard};
 use crate::sweep::sink::csv::{CsvEncoder, CsvWriter};
 use crate::sweep::sink::mcap::{McapEncoder, McapWriter, RunInfo};
 use crate::sweep::sink::{AtomicFile, Format, Layout};
-use crate::sweep::Model;
+use crate::sweep::{Model, OptionRole};
 use crate::UsageError;
 use anyhow::{Context, Result};
 use clap::{Arg, ArgAction, ArgMatches, Command};
+use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 /// The `sweep` subcommand with one sub-subcommand per model.
@@ -50,6 +54,19 @@ fn model_command(model: &dyn Model) -> Command {
                 .help(format!("{} [default: {}]", input.help, input.default)),
         );
     }
+    if !model.options().is_empty() {
+        cmd = cmd.next_help_heading("Options (one value for the whole run)");
+        for option in model.options() {
+            let flag = option.flag();
+            cmd = cmd.arg(
+                Arg::new(option.name)
+                    .long(flag.trim_start_matches("--").to_string())
+                    .value_name(option.value_name)
+                    .allow_hyphen_values(true)
+                    .help(option.help),
+            );
+        }
+    }
     cmd.next_help_heading("Design")
         .arg(Arg::new("sample").long("sample").value_name("lhs|halton|sobol").help("draw --samples points instead of the full factorial grid"))
         .arg(Arg::new("samples").long("samples").value_name("N").value_parser(clap::value_parser!(u64)).help("number of sampled points"))
@@ -82,11 +99,23 @@ fn plan(name: &str, m: &ArgMatches) -> Result<Plan, UsageError> {
     let mut specs = Vec::new();
     let mut command_line = format!("hevis sweep {name}");
     let mut canonical = format!("hevis {};model={name}", env!("CARGO_PKG_VERSION"));
+    let from_options = option_specs(model.as_ref(), m)?;
     for input in model.inputs() {
-        let text = m
-            .get_one::<String>(input.name)
-            .map(String::as_str)
-            .unwrap_or(input.default);
+        let text = match (
+            m.get_one::<String>(input.name),
+            from_options.get(input.name),
+        ) {
+            (Some(_), Some((OptionRole::Shorthand, option, _))) => {
+                return Err(UsageError(format!(
+                    "{option} and {} both set {}; give one of them",
+                    input.flag(),
+                    input.name
+                )))
+            }
+            (Some(text), _) => text.as_str(),
+            (None, Some((_, _, text))) => text.as_str(),
+            (None, None) => input.default,
+        };
         let spec = ParamSpec::parse(input, text)?;
         let c = spec.canonical(input);
         command_line.push_str(&format!(" {} {c}", input.flag()));
@@ -153,6 +182,41 @@ fn plan(name: &str, m: &ArgMatches) -> Result<Plan, UsageError> {
         spec_hash,
         seed,
     })
+}
+
+/// The input specs the model's options supply, by input name, with the role and flag of the
+/// option that set each. Shorthands override presets; two shorthands setting one input, or an
+/// option naming an input the model does not have, are usage errors.
+fn option_specs(
+    model: &dyn Model,
+    m: &ArgMatches,
+) -> Result<BTreeMap<&'static str, (OptionRole, String, String)>, UsageError> {
+    let mut specs: BTreeMap<&'static str, (OptionRole, String, String)> = BTreeMap::new();
+    for role in [OptionRole::Defaults, OptionRole::Shorthand] {
+        for option in model.options().iter().filter(|o| o.role == role) {
+            let Some(value) = m.get_one::<String>(option.name) else {
+                continue;
+            };
+            let flag = option.flag();
+            let expanded = (option.expand)(value)
+                .map_err(|why| UsageError(format!("{flag} '{value}': {why}")))?;
+            for (input, spec) in expanded {
+                if !model.inputs().iter().any(|i| i.name == input) {
+                    return Err(UsageError(format!(
+                        "{flag}: the {} model has no input '{input}'",
+                        model.name()
+                    )));
+                }
+                if let Some((OptionRole::Shorthand, other, _)) = specs.get(input) {
+                    return Err(UsageError(format!(
+                        "{other} and {flag} both set {input}; give one of them"
+                    )));
+                }
+                specs.insert(input, (role, flag.clone(), spec));
+            }
+        }
+    }
+    Ok(specs)
 }
 
 /// Runs `hevis sweep NAME` with its matches.

@@ -98,7 +98,14 @@ impl Domain {
         }
     }
 
-    /// Whether `x` lies in the domain.
+    /// Whether the domain holds `+inf` (its upper bound is `f64::INFINITY`, inclusive): an
+    /// input meaning "no limit", such as a frequency band's upper edge. `f64::MAX` bounds, as
+    /// in [`Domain::POSITIVE`], keep infinity out.
+    pub fn admits_infinity(&self) -> bool {
+        self.max == f64::INFINITY && self.max_inclusive
+    }
+
+    /// Whether `x` lies in the domain (never NaN; `+inf` only if [`Domain::admits_infinity`]).
     pub fn contains(&self, x: f64) -> bool {
         let above = if self.min_inclusive {
             x >= self.min
@@ -110,13 +117,19 @@ impl Domain {
         } else {
             x < self.max
         };
-        x.is_finite() && above && below && (!self.integer || x.fract() == 0.0)
+        let finite_or_admitted = x.is_finite() || (x == f64::INFINITY && self.admits_infinity());
+        finite_or_admitted && above && below && (!self.integer || x.fract() == 0.0)
     }
 
     /// A short description for error messages, e.g. `in (0, 1)`.
     pub fn describe(&self) -> String {
         let whole = if self.integer { "a whole number " } else { "" };
         match (self.min == f64::MIN, self.max == f64::MAX) {
+            (false, false) if self.admits_infinity() => format!(
+                "{whole}{} {} (inf allowed)",
+                if self.min_inclusive { ">=" } else { ">" },
+                self.min
+            ),
             (true, true) => format!("{whole}finite"),
             (false, true) => format!(
                 "{whole}{} {}",
@@ -153,6 +166,43 @@ pub struct Input {
 }
 
 impl Input {
+    /// The command-line flag, `--` plus the name with dashes.
+    pub fn flag(&self) -> String {
+        format!("--{}", self.name.replace('_', "-"))
+    }
+}
+
+/// How a [`ModelOption`]'s input specs combine with the inputs' own flags.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum OptionRole {
+    /// A set of defaults (a preset): an input's own flag overrides it.
+    Defaults,
+    /// A shorthand for several inputs' flags (e.g. `--band-rad-s LO:HI` for the band's two
+    /// edges): it overrides [`OptionRole::Defaults`] options, and giving one of its inputs'
+    /// flags as well is a usage error.
+    Shorthand,
+}
+
+/// A run-wide flag of a model that is not a sweep axis: its value (one text, never a spec)
+/// supplies the specs of some of the model's inputs. Presets and multi-input shorthands are
+/// options; the expanded specs, not the option, go into the run's canonical spec and command
+/// line, so a table records exactly what was evaluated.
+#[derive(Clone, Copy, Debug)]
+pub struct ModelOption {
+    /// Option name; the flag is `--` plus the name with dashes.
+    pub name: &'static str,
+    /// Placeholder of the value in `--help` (e.g. `NAME`, `LO:HI`).
+    pub value_name: &'static str,
+    /// One-line help.
+    pub help: &'static str,
+    /// How it combines with the inputs' flags.
+    pub role: OptionRole,
+    /// Turns the value into `(input name, spec)` pairs, or says why it cannot (the engine puts
+    /// the flag and value in front of the message).
+    pub expand: fn(&str) -> Result<Vec<(&'static str, String)>, String>,
+}
+
+impl ModelOption {
     /// The command-line flag, `--` plus the name with dashes.
     pub fn flag(&self) -> String {
         format!("--{}", self.name.replace('_', "-"))
@@ -199,6 +249,15 @@ pub trait Model: Send + Sync {
     fn inputs(&self) -> &[Input];
     /// The outputs, in column order (after the inputs, before `status`).
     fn outputs(&self) -> &[Output];
+    /// The column of input `index`: its name unless the model gives the column a unit its
+    /// SI flag does not carry (`--speed` in `speed_m_s`, CONVENTIONS.md).
+    fn input_column(&self, index: usize) -> &'static str {
+        self.inputs()[index].name
+    }
+    /// Run-wide options (presets, shorthands); none by default.
+    fn options(&self) -> &[ModelOption] {
+        &[]
+    }
     /// Checks a combination of inputs that per-input domains cannot (e.g. `d < d + b`), with a
     /// message naming the flags. Called on every design point before anything is written.
     fn check(&self, inputs: &[f64]) -> Result<(), String> {

@@ -7,6 +7,9 @@
 //! list:A,B,C     the values given, in order
 //! ```
 //!
+//! An input whose domain admits infinity (a band's open upper edge) also takes `inf` as a
+//! constant or list value, never as a range's end.
+//!
 //! Choice inputs take a name or `list:name1,name2`. Under a sampled design (`--sample`) a range's
 //! `A..B` is the interval the sampler draws from and `N` is ignored.
 
@@ -72,17 +75,23 @@ impl ParamSpec {
                 None => Ok(ParamSpec::Constant(index_of(text)?)),
             };
         }
-        let number = |s: &str, what: &str| -> Result<f64, UsageError> {
+        // `inf` is a value only where the domain admits it, and never the end of a range.
+        let admits_infinity = matches!(input.kind, InputKind::Number(d) if d.admits_infinity());
+        let parse_number = |s: &str, what: &str, infinity: bool| -> Result<f64, UsageError> {
             let v: f64 = s
                 .trim()
                 .parse()
                 .map_err(|_| bad(format!("{what} '{s}' is not a number")))?;
-            if v.is_finite() {
+            if v.is_finite() || (infinity && v == f64::INFINITY) {
                 Ok(v)
+            } else if admits_infinity && v == f64::INFINITY {
+                Err(bad(format!("{what} {s}: a range needs finite ends")))
             } else {
                 Err(bad(format!("{what} {s} is not finite")))
             }
         };
+        let number = |s: &str, what: &str| parse_number(s, what, false);
+        let value = |s: &str, what: &str| parse_number(s, what, admits_infinity);
         let count = |s: &str| -> Result<usize, UsageError> {
             let n: i64 = s
                 .trim()
@@ -122,14 +131,14 @@ impl ParamSpec {
             }
         } else if let Some(rest) = text.strip_prefix("list:") {
             let values: Result<Vec<f64>, UsageError> =
-                rest.split(',').map(|s| number(s, "value")).collect();
+                rest.split(',').map(|s| value(s, "value")).collect();
             ParamSpec::List(values?)
         } else if text.contains(':') {
             return Err(bad(
                 "expected a number, lin:A:B:N, log:A:B:N or list:A,B,C".into()
             ));
         } else {
-            ParamSpec::Constant(number(text, "value")?)
+            ParamSpec::Constant(value(text, "value")?)
         };
         if let InputKind::Number(domain) = input.kind {
             for value in spec.extremes() {
@@ -309,6 +318,42 @@ mod tests {
                 .canonical(&CHOICE),
             "delta"
         );
+    }
+
+    #[test]
+    fn infinity_only_where_the_domain_admits_it() {
+        const EDGE: Input = Input {
+            name: "band_hi_rad_s",
+            help: "",
+            default: "inf",
+            kind: InputKind::Number(Domain::closed(0.0, f64::INFINITY)),
+        };
+        let inf = ParamSpec::parse(&EDGE, "inf").unwrap();
+        assert_eq!(inf, ParamSpec::Constant(f64::INFINITY));
+        assert_eq!(inf.canonical(&EDGE), "inf");
+        assert_eq!(ParamSpec::parse(&EDGE, &inf.canonical(&EDGE)).unwrap(), inf);
+        assert_eq!(
+            ParamSpec::parse(&EDGE, "list:200,inf").unwrap(),
+            ParamSpec::List(vec![200.0, f64::INFINITY])
+        );
+        for (text, needle) in [
+            ("lin:0:inf:3", "a range needs finite ends"),
+            ("-inf", "not finite"),
+            ("nan", "not finite"),
+        ] {
+            let err = ParamSpec::parse(&EDGE, text).expect_err(text).to_string();
+            assert!(err.contains(needle), "{text}: {err}");
+        }
+        let err = ParamSpec::parse(&RATIO, "inf").unwrap_err().to_string();
+        assert!(err.contains("not finite"), "{err}");
+        let positive = Input {
+            kind: InputKind::Number(Domain::POSITIVE),
+            ..RATIO
+        };
+        assert!(ParamSpec::parse(&positive, "inf").is_err());
+        assert!(!Domain::POSITIVE.contains(f64::INFINITY));
+        assert!(Domain::closed(0.0, f64::INFINITY).contains(f64::INFINITY));
+        assert!(!Domain::closed(0.0, f64::INFINITY).contains(f64::NAN));
     }
 
     #[test]

@@ -41,6 +41,10 @@ impl McapEncoder {
         for (c, name) in self.layout.names.iter().enumerate() {
             let (kind, help) = match self.layout.sources[c] {
                 Source::Input(i, InputKind::Choice(_)) => ("\"string\"", model.inputs()[i].help),
+                // JSON has no infinity: an input that admits it is written as null there.
+                Source::Input(i, InputKind::Number(domain)) if domain.admits_infinity() => {
+                    ("[\"number\", \"null\"]", model.inputs()[i].help)
+                }
                 Source::Input(i, InputKind::Number(_)) => ("\"number\"", model.inputs()[i].help),
                 Source::Output(j) => ("[\"number\", \"null\"]", model.outputs()[j].help),
                 Source::Status => (
