@@ -151,11 +151,39 @@ pub fn transfer_polynomials(car: &QuarterCar) -> TransferPolynomials {
     }
 }
 
-/// Checks that the plant is asymptotically stable (Routh-Hurwitz on `P_5`). With positive masses
-/// and stiffnesses it fails only without any damping (`c_s = 0` and `k_v = 0`).
+/// The characteristic polynomial `P_5` of [`TransferPolynomials`] expanded by hand into a fixed
+/// array (ascending powers of `s`), without allocating: with `N_k = n0 + n1 s + n2 s^2`,
+/// `n0 = k_s R_t`, `n1 = k_s L_c + c_s R_t + k_v^2`, `n2 = c_s L_c` and `M = m_s + m_u`,
+/// `P_5 = n0 k_t + n1 k_t s + (k_t m_s R_t + n2 k_t + n0 M) s^2 + (k_t m_s L_c + n1 M) s^3
+/// + (m_s m_u R_t + n2 M) s^4 + m_s m_u L_c s^5`.
+pub fn characteristic_polynomial(car: &QuarterCar) -> [f64; 6] {
+    let m_s = car.sprung_mass;
+    let m_u = car.unsprung_mass;
+    let k_t = car.tyre_stiffness;
+    let r_t = car.total_resistance();
+    let l_c = car.coil_inductance();
+    let total_mass = m_s + m_u;
+    let n0 = car.spring_stiffness * r_t;
+    let n1 = car.spring_stiffness * l_c
+        + car.hydraulic_damping * r_t
+        + car.machine_constant * car.machine_constant;
+    let n2 = car.hydraulic_damping * l_c;
+    [
+        n0 * k_t,
+        n1 * k_t,
+        k_t * m_s * r_t + n2 * k_t + n0 * total_mass,
+        k_t * m_s * l_c + n1 * total_mass,
+        m_s * m_u * r_t + n2 * total_mass,
+        m_s * m_u * l_c,
+    ]
+}
+
+/// Checks that the plant is asymptotically stable (Routh-Hurwitz on `P_5`, allocation-free
+/// unless it fails). With positive masses and stiffnesses it fails only without any damping
+/// (`c_s = 0` and `k_v = 0`).
 pub fn check_stability(car: &QuarterCar) -> Result<(), SuspensionError> {
-    let polynomial = transfer_polynomials(car).denominator;
-    is_hurwitz(&polynomial).map_err(|reason| SuspensionError::Unstable { reason })
+    is_hurwitz(&characteristic_polynomial(car))
+        .map_err(|reason| SuspensionError::Unstable { reason })
 }
 
 #[cfg(test)]
@@ -176,6 +204,22 @@ mod tests {
                 (det - value).abs() <= 1e-9 * value.abs().max(1.0),
                 "{det} {value}"
             );
+        }
+    }
+
+    #[test]
+    fn expanded_polynomial_matches_the_polynomial_products() {
+        for car in [
+            QuarterCar::default(),
+            QuarterCar::with_design(9808.5, 189.7, 23.12, 197.55),
+            QuarterCar::with_design(4000.0, 0.0, 50.0, 18.0),
+        ] {
+            let expanded = characteristic_polynomial(&car);
+            let products = transfer_polynomials(&car).denominator;
+            assert_eq!(products.len(), 6);
+            for (a, b) in expanded.iter().zip(&products) {
+                assert!((a - b).abs() <= 1e-14 * b.abs(), "{a} vs {b}");
+            }
         }
     }
 

@@ -40,9 +40,18 @@ impl SuspensionProblem {
                 });
             }
         }
-        // Every corner's parameters must be valid (positive stiffness, resistance, ...).
+        // The lower corner holds the smallest stiffness, damping, resistance and machine
+        // constant: if it is valid (positive, and damped so that it is stable), every design in
+        // the box is.
         base.validate()?;
-        QuarterCar::with_design(lower[0], lower[1], lower[2], lower[3]).validate()?;
+        QuarterCar {
+            spring_stiffness: lower[0],
+            hydraulic_damping: lower[1],
+            coil_resistance: lower[2],
+            machine_constant: lower[3],
+            ..base
+        }
+        .validate()?;
         Ok(Self {
             base,
             conditions,
