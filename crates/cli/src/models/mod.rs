@@ -1,12 +1,17 @@
 //! The models `hevis sweep` knows, each an adapter from flag units to a library model.
 
 pub mod stack;
+pub mod suspension;
 
 use crate::sweep::Model;
 
 /// Every sweepable model, by name.
 pub fn all() -> Vec<Box<dyn Model>> {
-    vec![Box::new(stack::StackModel::new())]
+    vec![
+        Box::new(stack::StackModel::new()),
+        Box::new(suspension::SuspensionModel),
+        Box::new(suspension::BodeModel),
+    ]
 }
 
 /// The model called `name`.
