@@ -31,6 +31,169 @@ pub enum Command {
     Force(ForceArgs),
     /// Merge sweep shards (with their manifests) into the table an unsharded run writes.
     Merge(MergeArgs),
+    /// Multi-objective design optimisation (NSGA-II).
+    #[command(subcommand)]
+    Optimize(OptimizeCommand),
+    /// Time-domain simulations.
+    #[command(subcommand)]
+    Simulate(SimulateCommand),
+}
+
+/// `hevis optimize ...`
+#[derive(Debug, Subcommand)]
+pub enum OptimizeCommand {
+    /// The hybrid suspension's (k_s, c_s, R_c, k_v) against ride comfort, road holding and
+    /// harvested power (thesis eq 4.18); writes the final front and the hypervolume per generation.
+    Suspension(OptimizeSuspensionArgs),
+}
+
+/// `hevis simulate ...`
+#[derive(Debug, Subcommand)]
+pub enum SimulateCommand {
+    /// The hybrid quarter car over a haversine bump (thesis section 4.3.4): prints the bump's
+    /// energies and peaks; -o writes the time series.
+    Bump(BumpArgs),
+}
+
+/// The quarter car's parameters other than the four design variables (thesis section 4.3).
+#[derive(Debug, Clone, Args)]
+pub struct CarArgs {
+    /// Sprung mass m_s (kg).
+    #[arg(long, default_value_t = 362.7)]
+    pub ms: f64,
+    /// Unsprung mass m_u (kg).
+    #[arg(long, default_value_t = 40.0)]
+    pub mu: f64,
+    /// Tyre stiffness k_t (N/m).
+    #[arg(long, default_value_t = 182_087.0)]
+    pub kt: f64,
+    /// Load resistance as a ratio of the coil resistance, R_l / R_c.
+    #[arg(long, default_value_t = 0.3)]
+    pub rl_ratio: f64,
+    /// Coil time constant alpha = L_c / R_c (s).
+    #[arg(long, default_value_t = 0.0025)]
+    pub alpha: f64,
+}
+
+/// The four design variables of eq 4.18 (defaults: the thesis's conventional car).
+#[derive(Debug, Clone, Args)]
+pub struct DesignArgs {
+    /// Suspension spring stiffness k_s (N/m).
+    #[arg(long, default_value_t = 20_053.0)]
+    pub ks: f64,
+    /// Hydraulic damping c_s (N s/m).
+    #[arg(long, default_value_t = 1388.0)]
+    pub cs: f64,
+    /// Coil resistance R_c (ohm).
+    #[arg(long, default_value_t = 10.0)]
+    pub rc: f64,
+    /// Machine constant k_v (V s/m); 0 is the conventional suspension.
+    #[arg(long, default_value_t = 0.0)]
+    pub kv: f64,
+}
+
+/// Road, speed and RMS band of the objectives. Unset flags come from --preset, else from the
+/// defaults (G_r 6.4e-6 m, 60 mph, exact H2 norm).
+#[derive(Debug, Clone, Args)]
+pub struct RoadArgs {
+    /// Vehicle speed V (m/s) [default: 26.8224, 60 mph].
+    #[arg(long)]
+    pub speed: Option<f64>,
+    /// Road-roughness coefficient G_r of eq 4.6 (m) [default: 6.4e-6].
+    #[arg(long)]
+    pub road_gr: Option<f64>,
+    /// ISO 8608 road class A-H instead of --road-gr (G_r = pi G_d(n0) n0^2), or none.
+    #[arg(long)]
+    pub road_class: Option<String>,
+    /// RMS band LO:HI in rad/s [default: 0:inf, the exact H2 norm].
+    #[arg(long)]
+    pub band_rad_s: Option<String>,
+    /// thesis-table-4-1 (alias thesis-table-4-2): G_r 6.4e-6, 60 mph, band 0:200 rad/s.
+    #[arg(long)]
+    pub preset: Option<String>,
+}
+
+/// Arguments of `hevis optimize suspension`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct OptimizeSuspensionArgs {
+    /// Population size (at least 4; any size, no multiple of 4 needed).
+    #[arg(long, default_value_t = 100)]
+    pub population: usize,
+    /// Number of generations after the initial population.
+    #[arg(long, default_value_t = 200)]
+    pub generations: usize,
+    /// Seed of the random stream; the same seed gives the same front for any --threads.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Lower bounds of (k_s, c_s, R_c, k_v), comma-separated (N/m, N s/m, ohm, V s/m).
+    #[arg(long, value_delimiter = ',', default_value = "4000,100,4,18")]
+    pub lb: Vec<f64>,
+    /// Upper bounds of (k_s, c_s, R_c, k_v), comma-separated.
+    #[arg(long, value_delimiter = ',', default_value = "30000,3000,50,300")]
+    pub ub: Vec<f64>,
+    /// Hypervolume reference point for (ride comfort m/s^2, road holding, -power W).
+    #[arg(long, value_delimiter = ',', default_value = "2,0.4,0")]
+    pub hv_reference: Vec<f64>,
+    /// Write the whole final population (every rank), not only its first front.
+    #[arg(long, conflicts_with = "archive")]
+    pub all: bool,
+    /// Write the non-dominated set of every design evaluated in the run instead of the final
+    /// population's front.
+    #[arg(long)]
+    pub archive: bool,
+    /// Worker threads for the objective evaluations [default: all cores].
+    #[arg(long)]
+    pub threads: Option<usize>,
+    /// Write the front to FILE (.csv, with the hypervolume history in FILE_STEM.hypervolume.csv;
+    /// or .mcap, with both tables as channels) instead of CSV on stdout.
+    #[arg(short = 'o', long = "output")]
+    pub output: Option<PathBuf>,
+    /// Output format when the extension does not say (csv or mcap).
+    #[arg(long)]
+    pub format: Option<String>,
+    /// No summary on stderr.
+    #[arg(short, long)]
+    pub quiet: bool,
+    /// The car's fixed parameters.
+    #[command(flatten)]
+    pub car: CarArgs,
+    /// Road, speed and band.
+    #[command(flatten)]
+    pub road: RoadArgs,
+}
+
+/// Arguments of `hevis simulate bump`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct BumpArgs {
+    /// Bump height (mm).
+    #[arg(long, default_value_t = 100.0)]
+    pub bump_height_mm: f64,
+    /// Bump length (m).
+    #[arg(long, default_value_t = 1.0)]
+    pub bump_length_m: f64,
+    /// Vehicle speed (m/s; 26.8224 is 60 mph).
+    #[arg(long, default_value_t = 26.8224)]
+    pub speed: f64,
+    /// Simulated time from the bump's start (s).
+    #[arg(long, default_value_t = 2.0)]
+    pub duration_s: f64,
+    /// Output step of the time series (s); the integration is exact whatever it is.
+    #[arg(long, default_value_t = 1e-3)]
+    pub time_step_s: f64,
+    /// Write the time series to FILE (.csv or .mcap, simulated time as log_time).
+    #[arg(short = 'o', long = "output")]
+    pub output: Option<PathBuf>,
+    /// Output format when the extension does not say (csv or mcap).
+    #[arg(long)]
+    pub format: Option<String>,
+    /// The design variables.
+    #[command(flatten)]
+    pub design: DesignArgs,
+    /// The car's fixed parameters.
+    #[command(flatten)]
+    pub car: CarArgs,
 }
 
 /// Arguments of `hevis merge`.

@@ -1,7 +1,7 @@
 //! The `hevis` binary: parses the command line and dispatches to `hevis_cli`.
 
 use clap::{CommandFactory, FromArgMatches};
-use hevis_cli::args::{Cli, Command, KernelCommand};
+use hevis_cli::args::{Cli, Command, KernelCommand, OptimizeCommand, SimulateCommand};
 use hevis_cli::commands;
 use hevis_cli::UsageError;
 use std::process::ExitCode;
@@ -33,6 +33,12 @@ fn main() -> ExitCode {
                     Command::Field(a) => commands::field::run(a, &mut out, &mut err),
                     Command::Force(a) => commands::force::run(a, &mut out),
                     Command::Merge(a) => commands::merge::run(&a.output, &a.shards),
+                    Command::Optimize(OptimizeCommand::Suspension(a)) => {
+                        commands::optimize::run(a, &mut out, &mut err)
+                    }
+                    Command::Simulate(SimulateCommand::Bump(a)) => {
+                        commands::simulate::bump_command(a, &mut out)
+                    }
                 }
             }
             Err(e) => e.exit(),

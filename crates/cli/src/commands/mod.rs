@@ -4,6 +4,9 @@ pub mod field;
 pub mod force;
 pub mod kernel;
 pub mod merge;
+pub mod optimize;
+pub mod simulate;
+pub mod suspension;
 pub mod sweep;
 
 use crate::UsageError;
