@@ -77,9 +77,20 @@ fn usage_error_no_file(args: &[&str], file: &str, needle: &str) {
     assert!(left.is_empty(), "{args:?} left {left:?}");
 }
 
-/// Thesis Tables 4.1 and 4.2 as printed: (name, k_s, c_s, R_c, k_v, ride comfort, road holding,
-/// power or None for the conventional car).
-const ROWS: [(&str, &str, &str, &str, &str, f64, f64, Option<f64>); 6] = [
+/// (name, k_s, c_s, R_c, k_v, ride comfort, road holding, power or None for the conventional car).
+type Row = (
+    &'static str,
+    &'static str,
+    &'static str,
+    &'static str,
+    &'static str,
+    f64,
+    f64,
+    Option<f64>,
+);
+
+/// Thesis Tables 4.1 and 4.2 as printed.
+const ROWS: [Row; 6] = [
     (
         "conventional",
         "20053",

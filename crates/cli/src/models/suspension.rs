@@ -15,7 +15,9 @@
 //! (shorthand for `--band-lo-rad-s LO --band-hi-rad-s HI`).
 
 use crate::output::format_float;
-use crate::sweep::{Domain, Input, InputKind, Model, ModelOption, OptionRole, Output, Status};
+use crate::sweep::{
+    Domain, Input, InputKind, InputSpecs, Model, ModelOption, OptionRole, Output, Status,
+};
 use hevis_suspension::response::bode;
 use hevis_suspension::{evaluate, Band, Conditions, Preset, QuarterCar, Road, RoadClass};
 
@@ -171,7 +173,7 @@ pub const OPTIONS: &[ModelOption] = &[
     },
 ];
 
-fn expand_preset(name: &str) -> Result<Vec<(&'static str, String)>, String> {
+fn expand_preset(name: &str) -> Result<InputSpecs, String> {
     let preset = Preset::parse(name).map_err(|e| e.to_string())?;
     let conditions = preset.conditions();
     let car = QuarterCar::default();
@@ -195,7 +197,7 @@ fn expand_preset(name: &str) -> Result<Vec<(&'static str, String)>, String> {
     Ok(specs)
 }
 
-fn expand_band(text: &str) -> Result<Vec<(&'static str, String)>, String> {
+fn expand_band(text: &str) -> Result<InputSpecs, String> {
     let shape = "expected LO:HI in rad/s, e.g. 0:200 or 0:inf";
     let (lo, hi) = text.split_once(':').ok_or(shape)?;
     let edge = |s: &str| -> Result<f64, String> {

@@ -199,8 +199,11 @@ pub struct ModelOption {
     pub role: OptionRole,
     /// Turns the value into `(input name, spec)` pairs, or says why it cannot (the engine puts
     /// the flag and value in front of the message).
-    pub expand: fn(&str) -> Result<Vec<(&'static str, String)>, String>,
+    pub expand: fn(&str) -> Result<InputSpecs, String>,
 }
+
+/// `(input name, spec)` pairs that a [`ModelOption`] supplies.
+pub type InputSpecs = Vec<(&'static str, String)>;
 
 impl ModelOption {
     /// The command-line flag, `--` plus the name with dashes.
