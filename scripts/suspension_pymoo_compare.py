@@ -2,14 +2,16 @@
 
 Same population (100), generations (200), bounds lb = [4000, 100, 4, 18],
 ub = [30000, 3000, 50, 300] for (k_s, c_s, R_c, k_v), three seeds, exact H2 objectives at
-G_r = 64e-7, V = 26.8224 m/s. hevis's side runs the cargo example `optimize_front`
-(build it first: cargo build --release -p hevis-suspension --example optimize_front).
+G_r = 64e-7, V = 26.8224 m/s. hevis's side runs the command line,
+`hevis optimize suspension --population 100 --generations 200 --seed S -o FRONT.csv`
+(build it first: cargo build --release -p hevis-cli), whose stderr summary gives the run's own
+time; the wall time with process start and file writing is recorded too.
 Both fronts are scored by pymoo's HV indicator with reference point (2.0, 0.4, 0.0) for
 (ride comfort, road holding, -power); the hevis fronts are also re-evaluated here with scipy's
 Lyapunov solver to check hevis's objective values. Writes tests/data/suspension_pymoo_compare.csv.
 Run from the repository root.
 """
-import subprocess, sys, time
+import re, subprocess, sys, time
 import numpy as np
 import scipy.linalg as sl
 from pymoo.algorithms.moo.nsga2 import NSGA2
@@ -59,15 +61,16 @@ for seed in (1, 2, 3):
     hv_pymoo = hv(front)
     path = f"/tmp/hevis_front_{seed}.csv"
     t = time.perf_counter()
-    out = subprocess.run(["target/release/examples/optimize_front", str(POP), str(GEN), str(seed), path],
-                         check=True, capture_output=True, text=True).stdout.strip()
+    summary = subprocess.run(["target/release/hevis", "optimize", "suspension", "--population", str(POP),
+                              "--generations", str(GEN), "--seed", str(seed), "-o", path],
+                             check=True, capture_output=True, text=True).stderr
     t_hevis_wall = time.perf_counter() - t
-    t_hevis = float(out.split(",")[0])
+    t_hevis = float(re.search(r"evaluations in ([0-9.]+) s", summary).group(1))
     data = np.genfromtxt(path, delimiter=",", names=True)
     F = np.stack([data["ride_comfort"], data["road_holding"], -data["power_W"]], axis=1)
     hv_hevis = hv(F)
     check = np.array([objectives(r["ks"], r["cs"], r["rc"], r["kv"]) for r in data])
-    rel = np.max(np.abs(check / F - 1))
+    rel = float(np.max(np.abs(check / F - 1)))
     rows.append((seed, hv_pymoo, hv_hevis, t_pymoo, t_hevis, t_hevis_wall, rel))
     print(f"seed {seed}: HV pymoo {hv_pymoo:.5f} hevis {hv_hevis:.5f}; time pymoo {t_pymoo:.2f} s, "
           f"hevis {t_hevis:.3f} s ({t_hevis_wall:.3f} s with process start); objective check {rel:.1e}",
@@ -76,7 +79,7 @@ for seed in (1, 2, 3):
 with open("tests/data/suspension_pymoo_compare.csv", "w") as f:
     f.write("seed,hv_pymoo,hv_hevis,seconds_pymoo,seconds_hevis,seconds_hevis_process,max_rel_objective_diff\n")
     for r in rows:
-        f.write(",".join(repr(v) for v in r) + "\n")
+        f.write(",".join(repr(float(v)) if not isinstance(v, int) else str(v) for v in r) + "\n")
 med_p = np.median([r[1] for r in rows]); med_h = np.median([r[2] for r in rows])
 tp = np.median([r[3] for r in rows]); th = np.median([r[4] for r in rows])
 print(f"median HV pymoo {med_p:.5f}, hevis {med_h:.5f}; median time pymoo {tp:.2f} s, hevis {th:.3f} s, ratio {tp / th:.0f}x")
