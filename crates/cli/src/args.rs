@@ -103,13 +103,13 @@ pub struct RoadArgs {
     #[arg(long)]
     pub road_gr: Option<f64>,
     /// ISO 8608 road class A-H instead of --road-gr (G_r = pi G_d(n0) n0^2), or none.
-    #[arg(long)]
+    #[arg(long, value_name = "CLASS")]
     pub road_class: Option<String>,
     /// RMS band LO:HI in rad/s [default: 0:inf, the exact H2 norm].
-    #[arg(long)]
+    #[arg(long, value_name = "LO:HI")]
     pub band_rad_s: Option<String>,
     /// thesis-table-4-1 (alias thesis-table-4-2): G_r 6.4e-6, 60 mph, band 0:200 rad/s.
-    #[arg(long)]
+    #[arg(long, value_name = "NAME")]
     pub preset: Option<String>,
 }
 
@@ -127,13 +127,28 @@ pub struct OptimizeSuspensionArgs {
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
     /// Lower bounds of (k_s, c_s, R_c, k_v), comma-separated (N/m, N s/m, ohm, V s/m).
-    #[arg(long, value_delimiter = ',', default_value = "4000,100,4,18")]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        value_name = "KS,CS,RC,KV",
+        default_value = "4000,100,4,18"
+    )]
     pub lb: Vec<f64>,
     /// Upper bounds of (k_s, c_s, R_c, k_v), comma-separated.
-    #[arg(long, value_delimiter = ',', default_value = "30000,3000,50,300")]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        value_name = "KS,CS,RC,KV",
+        default_value = "30000,3000,50,300"
+    )]
     pub ub: Vec<f64>,
     /// Hypervolume reference point for (ride comfort m/s^2, road holding, -power W).
-    #[arg(long, value_delimiter = ',', default_value = "2,0.4,0")]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        value_name = "F1,F2,F3",
+        default_value = "2,0.4,0"
+    )]
     pub hv_reference: Vec<f64>,
     /// Write the whole final population (every rank), not only its first front.
     #[arg(long, conflicts_with = "archive")]
@@ -147,7 +162,7 @@ pub struct OptimizeSuspensionArgs {
     pub threads: Option<usize>,
     /// Write the front to FILE (.csv, with the hypervolume history in FILE_STEM.hypervolume.csv;
     /// or .mcap, with both tables as channels) instead of CSV on stdout.
-    #[arg(short = 'o', long = "output")]
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
     pub output: Option<PathBuf>,
     /// Output format when the extension does not say (csv or mcap).
     #[arg(long)]
@@ -183,7 +198,7 @@ pub struct BumpArgs {
     #[arg(long, default_value_t = 1e-3)]
     pub time_step_s: f64,
     /// Write the time series to FILE (.csv or .mcap, simulated time as log_time).
-    #[arg(short = 'o', long = "output")]
+    #[arg(short = 'o', long = "output", value_name = "FILE")]
     pub output: Option<PathBuf>,
     /// Output format when the extension does not say (csv or mcap).
     #[arg(long)]

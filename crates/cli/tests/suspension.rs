@@ -302,6 +302,39 @@ fn every_band_agrees_with_scipy_quadrature() {
 }
 
 #[test]
+fn mcap_writes_the_open_band_edge_as_null() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("s.mcap");
+    let args = [
+        "sweep",
+        "suspension",
+        "--band-hi-rad-s",
+        "list:200,inf",
+        "-q",
+        "-o",
+        path.to_str().unwrap(),
+    ];
+    assert!(hevis().args(args).output().unwrap().status.success());
+    let bytes = std::fs::read(&path).unwrap();
+    let edges: Vec<serde_json::Value> = mcap::MessageStream::new(&bytes)
+        .unwrap()
+        .map(|m| {
+            let m = m.unwrap();
+            let schema = m.channel.schema.as_ref().unwrap();
+            let schema: serde_json::Value = serde_json::from_slice(&schema.data).unwrap();
+            assert_eq!(
+                schema["properties"]["band_hi_rad_s"]["type"],
+                serde_json::json!(["number", "null"])
+            );
+            assert_eq!(schema["properties"]["speed_m_s"]["type"], "number");
+            let json: serde_json::Value = serde_json::from_slice(&m.data).unwrap();
+            json["band_hi_rad_s"].clone()
+        })
+        .collect();
+    assert_eq!(edges, [serde_json::json!(200.0), serde_json::Value::Null]);
+}
+
+#[test]
 fn speed_and_road_scale_as_eq_4_8_says() {
     // Intensity 2 pi G_r V: f1 and f2 grow as sqrt(G_r V), the power as G_r V.
     let rows = table(&stdout_of(&[
