@@ -75,9 +75,84 @@ pub fn sylvester<const N: usize, const M: usize, const K: usize>(
     finite(x)
 }
 
-/// Gaussian elimination with partial pivoting on a row-major stack array (contiguous inner
-/// loops, which the compiler vectorises). `None` for a singular or non-finite system.
-pub fn solve_rows<const K: usize>(mut m: [[f64; K]; K], mut r: [f64; K]) -> Option<[f64; K]> {
+/// Gaussian elimination with partial pivoting on a row-major stack array. `None` for a
+/// singular or non-finite system. Systems of up to 15 unknowns (all this crate solves) go
+/// through [`solve_padded`], larger ones through [`solve_rows_generic`]; both give the same
+/// values.
+pub fn solve_rows<const K: usize>(m: [[f64; K]; K], r: [f64; K]) -> Option<[f64; K]> {
+    if K < PADDED_WIDTH {
+        solve_padded(m, r)
+    } else {
+        solve_rows_generic(m, r)
+    }
+}
+
+/// Row width of [`solve_padded`]: four AVX2 vectors.
+const PADDED_WIDTH: usize = 16;
+
+/// [`solve_rows_generic`] on rows padded to 16 lanes, the right-hand side in the last one, so
+/// that every row update is the same four whole vectors, without a branch: no remainder loop,
+/// no length that changes with the pivot column, no test for a zero factor (the generic loop
+/// was scalar and mispredicted on the sparse Lyapunov systems). The entries an update touches
+/// left of the pivot column are never read again, and the others see the generic operations
+/// plus, where the generic loop skips a row, a subtraction of zero; the solution therefore has
+/// the same values, at most the sign of a zero differing (tested).
+pub fn solve_padded<const K: usize>(m: [[f64; K]; K], r: [f64; K]) -> Option<[f64; K]> {
+    const W: usize = PADDED_WIDTH;
+    assert!(K < W, "solve_padded takes at most {} unknowns", W - 1);
+    let mut a = [[0.0f64; W]; K];
+    for (row, (values, rhs)) in a.iter_mut().zip(m.iter().zip(&r)) {
+        row[..K].copy_from_slice(values);
+        row[W - 1] = *rhs;
+    }
+    for col in 0..K {
+        let mut pivot_row = col;
+        let mut pivot = a[col][col].abs();
+        for (row, values) in a.iter().enumerate().skip(col + 1) {
+            let v = values[col].abs();
+            if v > pivot {
+                pivot = v;
+                pivot_row = row;
+            }
+        }
+        if !(pivot > 0.0 && pivot.is_finite()) {
+            return None;
+        }
+        a.swap(col, pivot_row);
+        // A copy of the pivot row: the compiler cannot otherwise tell that the rows it updates
+        // do not overlap it, and would not vectorise the update.
+        let pivot_values: [f64; W] = a[col];
+        let inv = 1.0 / pivot_values[col];
+        // No test for a zero factor: the systems are sparse in a pattern no branch predictor
+        // learns, and subtracting zero times a finite pivot row changes nothing but the sign
+        // of a zero.
+        for values in a.iter_mut().skip(col + 1) {
+            let factor = values[col] * inv;
+            for (v, p) in values.iter_mut().zip(&pivot_values) {
+                *v -= factor * p;
+            }
+        }
+    }
+    let mut x = [0.0f64; K];
+    for col in (0..K).rev() {
+        let mut sum = a[col][W - 1];
+        for k in col + 1..K {
+            sum -= a[col][k] * x[k];
+        }
+        x[col] = sum / a[col][col];
+    }
+    if x.iter().all(|v| v.is_finite()) {
+        Some(x)
+    } else {
+        None
+    }
+}
+
+/// Gaussian elimination with partial pivoting on a row-major stack array, any size.
+pub fn solve_rows_generic<const K: usize>(
+    mut m: [[f64; K]; K],
+    mut r: [f64; K],
+) -> Option<[f64; K]> {
     for col in 0..K {
         let mut pivot_row = col;
         let mut pivot = m[col][col].abs();
@@ -428,6 +503,47 @@ mod tests {
         let b = SMatrix::<f64, 1, 1>::new(-4.0);
         let x = sylvester::<1, 1, 1>(&a, &b, &q).unwrap();
         assert!((x[(0, 0)] - 0.5).abs() < 1e-15);
+    }
+
+    #[test]
+    fn padded_elimination_gives_the_generic_bits() {
+        // A deterministic pseudo-random stream (SplitMix64), with exact zeros sprinkled in as
+        // in the Lyapunov systems, whose rows are mostly zero.
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        let mut next = move || {
+            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^= z >> 31;
+            let u = (z >> 11) as f64 / (1u64 << 53) as f64;
+            if u < 0.4 {
+                0.0
+            } else {
+                (u - 0.7) * 10f64.powi((z % 7) as i32 - 3)
+            }
+        };
+        fn check<const K: usize>(next: &mut impl FnMut() -> f64) {
+            let mut m = [[0.0; K]; K];
+            let mut r = [0.0; K];
+            for i in 0..K {
+                for j in 0..K {
+                    m[i][j] = next();
+                }
+                m[i][i] += 2.0 + next().abs();
+                r[i] = next();
+            }
+            let generic = solve_rows_generic(m, r).expect("diagonally boosted");
+            let padded = solve_padded(m, r).expect("diagonally boosted");
+            // `==`: the same values, a zero's sign aside.
+            assert_eq!(generic, padded, "K = {K}");
+        }
+        for _ in 0..200 {
+            check::<15>(&mut next);
+            check::<6>(&mut next);
+            check::<1>(&mut next);
+        }
+        assert!(solve_padded([[0.0; 3]; 3], [1.0; 3]).is_none());
     }
 
     #[test]
