@@ -11,6 +11,7 @@ designs. Build first: cargo build --release -p hevis-cli. Run from the repositor
 python3 scripts/suspension_peer_timing.py
 """
 import os
+import resource
 import subprocess
 import time
 
@@ -41,20 +42,29 @@ def objectives(ks, cs, rc, kv, alpha=0.0025, ratio=0.3):
 
 
 def scipy_per_eval(ks, cs):
-    start = time.perf_counter()
+    """(wall, CPU) seconds per design."""
+    start, cpu = time.perf_counter(), time.process_time()
     for k in ks:
         for c in cs:
             objectives(k, c, 20.0, 150.0)
-    return (time.perf_counter() - start) / (len(ks) * len(cs))
+    n = len(ks) * len(cs)
+    return (time.perf_counter() - start) / n, (time.process_time() - cpu) / n
+
+
+def children_cpu():
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
 
 
 def hevis_per_eval(threads, n_cs):
+    """(wall, CPU) seconds per design of the whole process, CSV formatting included."""
     args = [HEVIS, "sweep", "suspension", "--ks", "lin:4000:30000:40", "--cs",
             f"lin:100:3000:{n_cs}", "--rc", "20", "--kv", "150", "--threads", str(threads), "-q"]
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), children_cpu()
     with open(os.devnull, "w") as sink:
         subprocess.run(args, check=True, stdout=sink)
-    return (time.perf_counter() - start) / (40 * n_cs)
+    n = 40 * n_cs
+    return (time.perf_counter() - start) / n, (children_cpu() - cpu) / n
 
 
 def agreement():
@@ -74,10 +84,10 @@ if __name__ == "__main__":
     ks = np.linspace(4000, 30000, 40)
     cs = np.linspace(100, 3000, 25)
     print(f"largest relative difference hevis/scipy on 9 designs: {agreement():.1e}")
-    t_scipy = scipy_per_eval(ks, cs)
-    t_one = hevis_per_eval(1, 2500)
-    t_two = hevis_per_eval(2, 2500)
-    print(f"scipy: {t_scipy * 1e6:.1f} us per design (one thread)")
-    print(f"hevis sweep, 1 thread: {t_one * 1e6:.2f} us per design, {t_scipy / t_one:.0f}x faster")
-    print(f"hevis sweep, 2 threads: {t_two * 1e6:.2f} us per design, {t_scipy / t_two:.0f}x faster")
+    (w_scipy, c_scipy) = scipy_per_eval(ks, cs)
+    print(f"scipy: {w_scipy * 1e6:.1f} us wall, {c_scipy * 1e6:.1f} us CPU per design (one thread)")
+    for threads in (1, 2):
+        w, c = hevis_per_eval(threads, 2500)
+        print(f"hevis sweep, {threads} thread(s): {w * 1e6:.2f} us wall ({w_scipy / w:.0f}x), "
+              f"{c * 1e6:.2f} us CPU ({c_scipy / c:.0f}x) per design")
     print(f"load average: {os.getloadavg()}")

@@ -11,7 +11,7 @@ Both fronts are scored by pymoo's HV indicator with reference point (2.0, 0.4, 0
 Lyapunov solver to check hevis's objective values. Writes tests/data/suspension_pymoo_compare.csv.
 Run from the repository root.
 """
-import re, subprocess, sys, time
+import re, resource, subprocess, sys, time
 import numpy as np
 import scipy.linalg as sl
 from pymoo.algorithms.moo.nsga2 import NSGA2
@@ -54,32 +54,38 @@ class Suspension(Problem):
 hv = HV(ref_point=REF)
 rows = []
 for seed in (1, 2, 3):
-    t = time.perf_counter()
+    t, cpu = time.perf_counter(), time.process_time()
     res = minimize(Suspension(), NSGA2(pop_size=POP), ("n_gen", GEN), seed=seed, verbose=False)
-    t_pymoo = time.perf_counter() - t
+    t_pymoo, cpu_pymoo = time.perf_counter() - t, time.process_time() - cpu
     front = res.F
     hv_pymoo = hv(front)
     path = f"/tmp/hevis_front_{seed}.csv"
-    t = time.perf_counter()
+    t, children = time.perf_counter(), resource.getrusage(resource.RUSAGE_CHILDREN)
     summary = subprocess.run(["target/release/hevis", "optimize", "suspension", "--population", str(POP),
                               "--generations", str(GEN), "--seed", str(seed), "-o", path],
                              check=True, capture_output=True, text=True).stderr
     t_hevis_wall = time.perf_counter() - t
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu_hevis = (after.ru_utime + after.ru_stime) - (children.ru_utime + children.ru_stime)
     t_hevis = float(re.search(r"evaluations in ([0-9.]+) s", summary).group(1))
     data = np.genfromtxt(path, delimiter=",", names=True)
     F = np.stack([data["ride_comfort"], data["road_holding"], -data["power_W"]], axis=1)
     hv_hevis = hv(F)
     check = np.array([objectives(r["ks"], r["cs"], r["rc"], r["kv"]) for r in data])
     rel = float(np.max(np.abs(check / F - 1)))
-    rows.append((seed, hv_pymoo, hv_hevis, t_pymoo, t_hevis, t_hevis_wall, rel))
-    print(f"seed {seed}: HV pymoo {hv_pymoo:.5f} hevis {hv_hevis:.5f}; time pymoo {t_pymoo:.2f} s, "
-          f"hevis {t_hevis:.3f} s ({t_hevis_wall:.3f} s with process start); objective check {rel:.1e}",
-          flush=True)
+    rows.append((seed, hv_pymoo, hv_hevis, t_pymoo, t_hevis, t_hevis_wall, cpu_pymoo, cpu_hevis, rel))
+    print(f"seed {seed}: HV pymoo {hv_pymoo:.5f} hevis {hv_hevis:.5f}; time pymoo {t_pymoo:.2f} s "
+          f"(CPU {cpu_pymoo:.2f} s), hevis {t_hevis:.3f} s ({t_hevis_wall:.3f} s with process start, "
+          f"CPU {cpu_hevis:.3f} s); objective check {rel:.1e}", flush=True)
 
 with open("tests/data/suspension_pymoo_compare.csv", "w") as f:
-    f.write("seed,hv_pymoo,hv_hevis,seconds_pymoo,seconds_hevis,seconds_hevis_process,max_rel_objective_diff\n")
+    f.write("seed,hv_pymoo,hv_hevis,seconds_pymoo,seconds_hevis,seconds_hevis_process,"
+            "cpu_seconds_pymoo,cpu_seconds_hevis_process,max_rel_objective_diff\n")
     for r in rows:
         f.write(",".join(repr(float(v)) if not isinstance(v, int) else str(v) for v in r) + "\n")
 med_p = np.median([r[1] for r in rows]); med_h = np.median([r[2] for r in rows])
 tp = np.median([r[3] for r in rows]); th = np.median([r[4] for r in rows])
-print(f"median HV pymoo {med_p:.5f}, hevis {med_h:.5f}; median time pymoo {tp:.2f} s, hevis {th:.3f} s, ratio {tp / th:.0f}x")
+cp = np.median([r[6] for r in rows]); ch = np.median([r[7] for r in rows])
+print(f"median HV pymoo {med_p:.5f}, hevis {med_h:.5f}; median time pymoo {tp:.2f} s, hevis {th:.3f} s, "
+      f"ratio {tp / th:.0f}x; median CPU pymoo {cp:.2f} s, hevis process {ch:.3f} s, ratio {cp / ch:.0f}x")
+print(f"load average: {__import__('os').getloadavg()}")

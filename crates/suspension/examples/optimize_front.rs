@@ -1,5 +1,6 @@
-//! Runs NSGA-II on the thesis's suspension problem and writes the final front as CSV, so that
-//! `scripts/suspension_pymoo_compare.py` can compare it with pymoo before the CLI exists.
+//! Runs NSGA-II on the thesis's suspension problem and writes the final front as CSV: the
+//! library-only path (`hevis optimize suspension` is the command a user runs, and what
+//! `scripts/suspension_pymoo_compare.py` compares with pymoo).
 //!
 //! Usage: `optimize_front POPULATION GENERATIONS SEED OUT.csv [exact|table]`
 //! (`table`: the thesis-table-4-1 preset's band; `exact`: exact H2, the default).
