@@ -268,16 +268,13 @@ pub fn determinant<const K: usize>(mut m: SMatrix<f64, K, K>) -> f64 {
     det
 }
 
-/// Inverse by solving against the identity's columns (`None` if singular).
+/// Inverse by one LU factorisation with partial pivoting (nalgebra's, allocation-free on fixed
+/// sizes), `None` if singular or not finite. The band-limited objectives spend most of their
+/// time here (Newton's square root and the arctangent's quadrature invert 8x8 matrices some
+/// 60 times); solving against each column of the identity in turn factorised the matrix once
+/// per column, `O(K^4)`.
 pub fn inverse<const K: usize>(m: &SMatrix<f64, K, K>) -> Option<SMatrix<f64, K, K>> {
-    let mut out = SMatrix::<f64, K, K>::zeros();
-    for j in 0..K {
-        let mut e = SVector::<f64, K>::zeros();
-        e[j] = 1.0;
-        let x = lu_solve(*m, e)?;
-        out.set_column(j, &x);
-    }
-    Some(out)
+    m.try_inverse().and_then(finite)
 }
 
 fn finite<const R: usize, const C: usize>(m: SMatrix<f64, R, C>) -> Option<SMatrix<f64, R, C>> {
