@@ -523,12 +523,12 @@ mod tests {
         fn check<const K: usize>(next: &mut impl FnMut() -> f64) {
             let mut m = [[0.0; K]; K];
             let mut r = [0.0; K];
-            for i in 0..K {
-                for j in 0..K {
-                    m[i][j] = next();
+            for (i, (row, rhs)) in m.iter_mut().zip(r.iter_mut()).enumerate() {
+                for value in row.iter_mut() {
+                    *value = next();
                 }
-                m[i][i] += 2.0 + next().abs();
-                r[i] = next();
+                row[i] += 2.0 + next().abs();
+                *rhs = next();
             }
             let generic = solve_rows_generic(m, r).expect("diagonally boosted");
             let padded = solve_padded(m, r).expect("diagonally boosted");
