@@ -46,13 +46,17 @@ fn model_command(model: &dyn Model) -> Command {
     for input in model.inputs() {
         let flag = input.flag();
         let id: &'static str = input.name;
-        cmd = cmd.arg(
-            Arg::new(id)
-                .long(flag.trim_start_matches("--").to_string())
-                .value_name("SPEC")
-                .allow_hyphen_values(true)
-                .help(format!("{} [default: {}]", input.help, input.default)),
-        );
+        let mut arg = Arg::new(id)
+            .long(flag.trim_start_matches("--").to_string())
+            .value_name("SPEC")
+            .allow_hyphen_values(true)
+            .help(format!("{} [default: {}]", input.help, input.default));
+        for &(name, alias) in model.flag_aliases() {
+            if name == input.name {
+                arg = arg.visible_alias(alias);
+            }
+        }
+        cmd = cmd.arg(arg);
     }
     if !model.options().is_empty() {
         cmd = cmd.next_help_heading("Options (one value for the whole run)");
