@@ -695,7 +695,7 @@ fn bad_suspension_inputs_are_one_line_errors_leaving_no_file() {
         ),
         (&["--preset", "thesis"], "unknown preset \"thesis\""),
         (&["--road-class", "Z"], "unknown value 'Z'"),
-        (&["--speed", "0"], "--speed '0'"),
+        (&["--speed", "0"], "--speed-m-s '0'"),
     ];
     for (flags, needle) in sweep {
         let mut args = vec!["sweep", "suspension"];

@@ -94,8 +94,8 @@ pub const INPUTS: &[Input] = &[
     RL_RATIO,
     ALPHA,
     Input {
-        name: "speed",
-        help: "vehicle speed V (m/s; 26.8224 is 60 mph)",
+        name: "speed_m_s",
+        help: "vehicle speed V (m/s; 26.8224 is 60 mph); also --speed",
         default: "26.8224",
         kind: InputKind::Number(Domain::POSITIVE),
     },
@@ -183,7 +183,7 @@ fn expand_preset(name: &str) -> Result<InputSpecs, String> {
         ("kt", format_float(car.tyre_stiffness)),
         ("rl_ratio", format_float(car.load_ratio)),
         ("alpha", format_float(car.coil_time_constant)),
-        ("speed", format_float(conditions.speed)),
+        ("speed_m_s", format_float(conditions.speed)),
         ("band_lo_rad_s", format_float(conditions.band.lo)),
         ("band_hi_rad_s", format_float(conditions.band.hi)),
     ];
@@ -272,12 +272,9 @@ impl Model for SuspensionModel {
         OUTPUTS
     }
 
-    fn input_column(&self, index: usize) -> &'static str {
-        if index == SPEED {
-            "speed_m_s"
-        } else {
-            INPUTS[index].name
-        }
+    fn flag_aliases(&self) -> &[(&'static str, &'static str)] {
+        // CONVENTIONS.md: an SI flag needs no unit suffix, the column carries it.
+        &[("speed_m_s", "speed")]
     }
 
     fn options(&self) -> &[ModelOption] {
@@ -443,7 +440,7 @@ mod tests {
         let specs = expand_preset("thesis-table-4-1").unwrap();
         let get = |name: &str| specs.iter().find(|(n, _)| *n == name).unwrap().1.clone();
         let preset = Preset::ThesisTable41.conditions();
-        assert_eq!(get("speed").parse::<f64>().unwrap(), preset.speed);
+        assert_eq!(get("speed_m_s").parse::<f64>().unwrap(), preset.speed);
         assert_eq!(get("band_hi_rad_s").parse::<f64>().unwrap(), preset.band.hi);
         assert_eq!(get("road_class"), "none");
         assert_eq!(

@@ -252,11 +252,6 @@ pub trait Model: Send + Sync {
     fn inputs(&self) -> &[Input];
     /// The outputs, in column order (after the inputs, before `status`).
     fn outputs(&self) -> &[Output];
-    /// The column of input `index`: its name unless the model gives the column a unit its
-    /// SI flag does not carry (`--speed` in `speed_m_s`, CONVENTIONS.md).
-    fn input_column(&self, index: usize) -> &'static str {
-        self.inputs()[index].name
-    }
     /// Run-wide options (presets, shorthands); none by default.
     fn options(&self) -> &[ModelOption] {
         &[]

@@ -45,7 +45,7 @@ impl Layout {
         let mut names = Vec::new();
         let mut sources = Vec::new();
         for (i, input) in model.inputs().iter().enumerate() {
-            names.push(model.input_column(i));
+            names.push(input.name);
             sources.push(Source::Input(i, input.kind));
         }
         for (j, output) in model.outputs().iter().enumerate() {
