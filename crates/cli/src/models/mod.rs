@@ -2,6 +2,7 @@
 
 pub mod damper;
 pub mod stack;
+pub mod suspension;
 
 use crate::sweep::Model;
 
@@ -10,6 +11,8 @@ pub fn all() -> Vec<Box<dyn Model>> {
     vec![
         Box::new(stack::StackModel::new()),
         Box::new(damper::DamperSweep::new()),
+        Box::new(suspension::SuspensionModel),
+        Box::new(suspension::BodeModel),
     ]
 }
 
