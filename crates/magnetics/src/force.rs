@@ -114,30 +114,32 @@ pub fn coaxial_cylinders_force(
 
 /// Beyond this many times the sum of two bodies' bounding radii, forces come from the
 /// multipole series of [`crate::moments`] whenever the signed face sum would lose more than a
-/// few hundred ulps to cancellation (about `d⁴ / (h1 h2 min(R1, R2)²)` of them, which is large for
-/// thin bodies even at moderate distances); the series converges like `(1/2)^order` here.
+/// thousand ulps to cancellation. The face sum's error is about `eps pi min(R)²` per face pair
+/// (each `W` is of that size) against a force of dipole size `~3 pi R1² R2² h1 h2 / d⁴`: a loss
+/// of `(4/3) d⁴ / (h1 h2 max(R)²)` ulps, large for thin bodies even at moderate distances. The
+/// series converges like `(1/2)^order` at this distance.
 pub const FAR_FORCE_FACTOR: f64 = 2.0;
 
 /// Beyond this many times the summed bounding radii the series is used whatever the shapes.
 pub const FAR_FORCE_ALWAYS: f64 = 4.0;
 
-/// Whether two bodies (heights, smaller radius, summed bounding radii) at separation `d` are
+/// Whether two bodies (heights, larger radius, summed bounding radii) at separation `d` are
 /// better served by the multipole series than by the face sum.
 #[inline]
-fn use_far_series(d: f64, h1: f64, h2: f64, r_min: f64, reach: f64) -> bool {
+fn use_far_series(d: f64, h1: f64, h2: f64, r_max: f64, reach: f64) -> bool {
     let d = d.abs();
     if d <= FAR_FORCE_FACTOR * reach {
         return false;
     }
     let d2 = d * d;
-    d > FAR_FORCE_ALWAYS * reach || d2 * d2 > 300.0 * h1 * h2 * r_min * r_min
+    d > FAR_FORCE_ALWAYS * reach || (4.0 / 3.0) * d2 * d2 > 1000.0 * h1 * h2 * r_max * r_max
 }
 
 /// The force of [`coaxial_cylinders_force`] for unit polarizations.
 #[inline]
 fn unit_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64) -> f64 {
     let reach = r1.hypot(0.5 * h1) + r2.hypot(0.5 * h2);
-    if use_far_series(dz, h1, h2, r1.min(r2), reach) {
+    if use_far_series(dz, h1, h2, r1.max(r2), reach) {
         return far_cylinders_force(r1, h1, r2, h2, dz, reach);
     }
     near_cylinders_force(r1, h1, r2, h2, dz)
@@ -273,7 +275,7 @@ fn far_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64, scale: f64) 
     let orders = orders_for(scale / dz.abs());
     let m1 = cylinder_moments(r1, 0.5 * h1, scale, orders);
     let m2 = cylinder_moments(r2, 0.5 * h2, scale, orders);
-    far_force_from_moments(&m1, &m2, scale, dz)
+    far_force_from_moments(&m1, &m2, orders, scale, dz)
 }
 
 /// Axial force (N) on `target` from `source`, after validating both and checking that their
@@ -305,8 +307,8 @@ fn ordered_force(first: &Body, second: &Body, rule: &GaussLegendre) -> f64 {
     let (_, _, h2, z2) = second.extent();
     let dz = z2 - z1;
     let reach = crate::moments::bounding_radius(first) + crate::moments::bounding_radius(second);
-    let r_min = first.extent().1.min(second.extent().1);
-    if use_far_series(dz, h1, h2, r_min, reach) {
+    let r_max = first.extent().1.max(second.extent().1);
+    if use_far_series(dz, h1, h2, r_max, reach) {
         return crate::moments::far_force(first, second, dz);
     }
     let f = |r1: f64, r2: f64| near_cylinders_force(r1, h1, r2, h2, dz);

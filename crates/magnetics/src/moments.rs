@@ -56,12 +56,13 @@ pub fn body_moments(body: &Body, scale: f64, orders: usize) -> [f64; COUNT] {
             outer,
             density,
         } => {
-            // ∫ ρ^(2k+2) dρ / (k+1) over the winding, in units of scale^(2k+3).
+            // ∫ ρ^(2k+2) dρ over the winding, in units of scale^(2k+3) (the 1/(k+1) is in the
+            // coefficient table).
             let (ri, ro) = (inner / scale, outer / scale);
             let (ri2, ro2) = (ri * ri, ro * ro);
             let (mut pi, mut po) = (ri2 * ri, ro2 * ro);
             for (k, slot) in radial.iter_mut().enumerate().take(orders) {
-                *slot = (po - pi) / ((2 * k + 3) as f64 * (k + 1) as f64);
+                *slot = (po - pi) / (2 * k + 3) as f64;
                 pi *= ri2;
                 po *= ro2;
             }
@@ -82,17 +83,19 @@ pub fn cylinder_moments(radius: f64, half_height: f64, scale: f64, orders: usize
     out
 }
 
-/// `a^(2k+2) / (k + 1)` for a face disk of (scaled) radius `a`.
+/// `a^(2k+2)` for a face disk of (scaled) radius `a` (the disk integral's `1/(k + 1)` is in the
+/// coefficient table).
 fn cylinder_radial(a: f64, orders: usize, radial: &mut [f64; COUNT]) {
     let a2 = a * a;
     let mut power = a2;
-    for (k, slot) in radial.iter_mut().enumerate().take(orders) {
-        *slot = power / (k + 1) as f64;
+    for slot in radial.iter_mut().take(orders) {
+        *slot = power;
         power *= a2;
     }
 }
 
-/// `c_lk = (-1)^k l! / (4^k (k!)² (l - 2k)!)` for `l = 2i + 1`, as `[i][k]`, built once.
+/// `c_lk / (k + 1)` with `c_lk = (-1)^k l! / (4^k (k!)² (l - 2k)!)`, for `l = 2i + 1`, as
+/// `[i][k]`, built once.
 fn harmonic_coefficients() -> &'static [[f64; COUNT]; COUNT] {
     static TABLE: std::sync::OnceLock<[[f64; COUNT]; COUNT]> = std::sync::OnceLock::new();
     TABLE.get_or_init(|| {
@@ -101,7 +104,7 @@ fn harmonic_coefficients() -> &'static [[f64; COUNT]; COUNT] {
             let l = 2 * i + 1;
             let mut coefficient = 1.0;
             for (k, slot) in row.iter_mut().enumerate().take(i + 1) {
-                *slot = coefficient;
+                *slot = coefficient / (k + 1) as f64;
                 let lk = (l - 2 * k) as f64;
                 coefficient *= -lk * (lk - 1.0) / (4.0 * (k as f64 + 1.0) * (k as f64 + 1.0));
             }
@@ -110,8 +113,8 @@ fn harmonic_coefficients() -> &'static [[f64; COUNT]; COUNT] {
     })
 }
 
-/// Adds `2 pi j Σ_k c_lk half^(l-2k) radial[k]` to the first `orders` odd orders (both faces
-/// together).
+/// Adds `2 pi j Σ_k c_lk half^(l-2k) radial[k] / (k + 1)` to the first `orders` odd orders (both
+/// faces together).
 fn accumulate(out: &mut [f64; COUNT], orders: usize, half: f64, j: f64, radial: &[f64; COUNT]) {
     let c = harmonic_coefficients();
     // half^(2m+1) for m < orders
@@ -122,12 +125,14 @@ fn accumulate(out: &mut [f64; COUNT], orders: usize, half: f64, j: f64, radial: 
         *slot = power;
         power *= h2;
     }
-    for i in 0..orders {
-        let mut sum = 0.0;
-        for k in 0..=i {
-            sum += c[i][k] * odd_powers[i - k] * radial[k];
-        }
-        out[i] += 2.0 * core::f64::consts::PI * j * sum;
+    for (i, slot) in out.iter_mut().enumerate().take(orders) {
+        let sum: f64 = c[i][..=i]
+            .iter()
+            .zip(&radial[..=i])
+            .zip(odd_powers[..=i].iter().rev())
+            .map(|((c, r), h)| c * r * h)
+            .sum();
+        *slot += 2.0 * core::f64::consts::PI * j * sum;
     }
 }
 
@@ -154,6 +159,7 @@ pub fn far_force(first: &Body, second: &Body, dz: f64) -> f64 {
     far_force_from_moments(
         &body_moments(first, scale, orders),
         &body_moments(second, scale, orders),
+        orders,
         scale,
         dz,
     )
@@ -161,24 +167,27 @@ pub fn far_force(first: &Body, second: &Body, dz: f64) -> f64 {
 
 /// [`far_force`] from moments in units of `scale^(l+2)` (`scale` at least the sum of the
 /// bounding radii).
-pub fn far_force_from_moments(m1: &[f64; COUNT], m2: &[f64; COUNT], scale: f64, dz: f64) -> f64 {
+pub fn far_force_from_moments(
+    m1: &[f64; COUNT],
+    m2: &[f64; COUNT],
+    orders: usize,
+    scale: f64,
+    dz: f64,
+) -> f64 {
+    let orders = orders.clamp(1, COUNT);
     let distance = dz.abs();
     let x = scale / distance;
     // Σ over l = 2i+1, l' = 2j+1 of m1_i m2_j (-1)^l' (l+l'+1)!/(l! l'!) x^(l+l'), grouped by
     // total order so the loop can stop once a whole order is negligible.
     let mut total = 0.0;
     let mut x_power = x * x; // x^(l + l') for l + l' = 2
-    for order in 0..(COUNT * 2 - 1) {
-        let total_order = 2 * order + 2;
-        let first = order.saturating_sub(COUNT - 1);
-        // (L+1) C(L, l) along the shell l + l' = L, stepping l by 2.
-        let mut weight = ratio_of_factorials(2 * first + 1, total_order - 2 * first - 1);
+    let weights = series_weights();
+    for order in 0..(orders * 2 - 1) {
+        let first = order.saturating_sub(orders - 1);
+        let last = order.min(orders - 1);
         let mut shell = 0.0;
-        for i in first..=order.min(COUNT - 1) {
-            let j = order - i;
-            shell -= m1[i] * m2[j] * weight;
-            let (l, lp) = ((2 * i + 1) as f64, (2 * j + 1) as f64);
-            weight *= lp * (lp - 1.0) / ((l + 1.0) * (l + 2.0));
+        for i in first..=last {
+            shell -= m1[i] * m2[order - i] * weights[i][order - i];
         }
         shell *= x_power;
         total += shell;
@@ -196,6 +205,20 @@ pub fn far_force_from_moments(m1: &[f64; COUNT], m2: &[f64; COUNT], scale: f64, 
     } else {
         force
     }
+}
+
+/// `(l + l' + 1)! / (l! l'!)` for `l = 2i + 1`, `l' = 2j + 1`, as `[i][j]`, built once.
+fn series_weights() -> &'static [[f64; COUNT]; COUNT] {
+    static TABLE: std::sync::OnceLock<[[f64; COUNT]; COUNT]> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        let mut table = [[0.0; COUNT]; COUNT];
+        for (i, row) in table.iter_mut().enumerate() {
+            for (j, slot) in row.iter_mut().enumerate() {
+                *slot = ratio_of_factorials(2 * i + 1, 2 * j + 1);
+            }
+        }
+        table
+    })
 }
 
 /// `(l + l' + 1)! / (l! l'!)`, as a product that stays in range for the orders used.
