@@ -9,9 +9,22 @@ use hevis::magnetics::{Body, Coil, Magnet, MU0};
 
 fn body(kind: &str, ri: f64, ro: f64, h: f64, z: f64, j: f64) -> Body {
     match kind {
-        "magnet" => Body::Magnet(Magnet { r_inner: ri, r_outer: ro, height: h, z_center: z, polarization: j }),
+        "magnet" => Body::Magnet(Magnet {
+            r_inner: ri,
+            r_outer: ro,
+            height: h,
+            z_center: z,
+            polarization: j,
+        }),
         // The reference gives a coil's equivalent polarization J = mu0 N I / h.
-        "coil" => Body::Coil(Coil { r_inner: ri, r_outer: ro, height: h, z_center: z, turns: 1.0, current: j * h / MU0 }),
+        "coil" => Body::Coil(Coil {
+            r_inner: ri,
+            r_outer: ro,
+            height: h,
+            z_center: z,
+            turns: 1.0,
+            current: j * h / MU0,
+        }),
         other => panic!("unknown body kind {other}"),
     }
 }
@@ -26,27 +39,59 @@ fn force_matches_the_charge_integral() {
     let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"));
     let mut lines = text.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    let col = |name: &str| header.iter().position(|h| *h == name).unwrap_or_else(|| panic!("no column {name}"));
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| *h == name)
+            .unwrap_or_else(|| panic!("no column {name}"))
+    };
     let rule = GaussLegendre::new(32).unwrap();
     let mut worst = (0.0, String::new());
     let mut count = 0;
     for line in lines {
         let f: Vec<&str> = line.split(',').collect();
         let num = |name: &str| f[col(name)].parse::<f64>().unwrap_or(f64::NAN);
-        let lower = body(f[col("kind1")], num("ri1"), num("ro1"), num("h1"), num("z1"), num("j1"));
-        let upper = body(f[col("kind2")], num("ri2"), num("ro2"), num("h2"), num("z2"), num("j2"));
+        let lower = body(
+            f[col("kind1")],
+            num("ri1"),
+            num("ro1"),
+            num("h1"),
+            num("z1"),
+            num("j1"),
+        );
+        let upper = body(
+            f[col("kind2")],
+            num("ri2"),
+            num("ro2"),
+            num("h2"),
+            num("z2"),
+            num("j2"),
+        );
         let want = num("force_N");
         let scale = num("scale_N");
         let got = axial_force(&lower, &upper, &rule).unwrap_or_else(|e| panic!("{}: {e}", f[0]));
         let e = (got - want).abs() / want.abs().max(if scale.is_finite() { scale } else { 0.0 });
-        assert!(e <= 1e-12, "{} ({}): {got:e} vs {want:e}, error {e:e}", f[0], f[col("region")]);
+        assert!(
+            e <= 1e-12,
+            "{} ({}): {got:e} vs {want:e}, error {e:e}",
+            f[0],
+            f[col("region")]
+        );
         let swapped = axial_force(&upper, &lower, &rule).unwrap();
-        assert!((got + swapped).abs() <= 1e-15 * got.abs().max(1e-300), "{}: Newton's third law {got} {swapped}", f[0]);
+        assert!(
+            (got + swapped).abs() <= 1e-15 * got.abs().max(1e-300),
+            "{}: Newton's third law {got} {swapped}",
+            f[0]
+        );
         let dipole = num("dipole_N");
         if dipole.is_finite() {
             let size = num("ro1").max(num("h1")).max(num("ro2")).max(num("h2"));
             let distance = (num("z2") - num("z1")).abs();
-            assert!((got / dipole - 1.0).abs() <= 20.0 * (size / distance).powi(2), "{}: {got} vs dipole {dipole}", f[0]);
+            assert!(
+                (got / dipole - 1.0).abs() <= 20.0 * (size / distance).powi(2),
+                "{}: {got} vs dipole {dipole}",
+                f[0]
+            );
         }
         if e > worst.0 {
             worst = (e, f[0].to_string());
@@ -54,5 +99,8 @@ fn force_matches_the_charge_integral() {
         count += 1;
     }
     assert!(count >= 60, "{count} cases");
-    eprintln!("force: {count} cases, worst error {:.2e} ({})", worst.0, worst.1);
+    eprintln!(
+        "force: {count} cases, worst error {:.2e} ({})",
+        worst.0, worst.1
+    );
 }

@@ -28,23 +28,58 @@ impl CsvEncoder {
 impl Encoder for CsvEncoder {
     type Encoded = Vec<u8>;
 
+    /// Writes the same bytes the csv crate writes (numbers through ryu, text quoted only when it
+    /// holds a comma, a quote or a line break), directly into one buffer: formatting is most
+    /// of a sink's cost, and a design's inputs repeat from row to row, so each column keeps its
+    /// last number's text and reuses it when the value repeats.
     fn encode(&self, block: &Block) -> Vec<u8> {
-        let mut writer = ::csv::WriterBuilder::new().from_writer(Vec::with_capacity(
-            block.rows() * 24 * self.layout.names.len(),
-        ));
+        let columns = self.layout.names.len();
+        let mut out = Vec::with_capacity(block.rows() * 20 * columns);
         let mut number = ryu::Buffer::new();
+        let mut last: Vec<(u64, Vec<u8>)> = vec![(u64::MAX, Vec::new()); columns];
         for r in 0..block.rows() {
-            for c in 0..self.layout.names.len() {
-                // Writing to a Vec cannot fail.
-                let _ = match cell(&self.layout, block, r, c) {
-                    Cell::Number(x) => writer.write_field(number.format(x)),
-                    Cell::Text(t) => writer.write_field(t),
-                    Cell::Empty => writer.write_field(""),
-                };
+            for (c, cached) in last.iter_mut().enumerate() {
+                if c > 0 {
+                    out.push(b',');
+                }
+                match cell(&self.layout, block, r, c) {
+                    Cell::Number(x) => {
+                        let bits = x.to_bits();
+                        if cached.0 != bits {
+                            cached.0 = bits;
+                            cached.1.clear();
+                            cached.1.extend_from_slice(number.format(x).as_bytes());
+                        }
+                        out.extend_from_slice(&cached.1);
+                    }
+                    Cell::Text(t) => write_text(&mut out, t),
+                    // A lone empty field would read as an empty line: quote it, as csv does.
+                    Cell::Empty if columns == 1 => out.extend_from_slice(b"\"\""),
+                    Cell::Empty => {}
+                }
             }
-            let _ = writer.write_record(None::<&[u8]>);
+            out.push(b'\n');
         }
-        writer.into_inner().unwrap_or_default()
+        out
+    }
+}
+
+/// A text field, quoted (with quotes doubled) only when it needs to be.
+fn write_text(out: &mut Vec<u8>, text: &str) {
+    if text
+        .bytes()
+        .any(|b| matches!(b, b',' | b'"' | b'\n' | b'\r'))
+    {
+        out.push(b'"');
+        for b in text.bytes() {
+            if b == b'"' {
+                out.push(b'"');
+            }
+            out.push(b);
+        }
+        out.push(b'"');
+    } else {
+        out.extend_from_slice(text.as_bytes());
     }
 }
 
