@@ -500,3 +500,191 @@ impl Default for Penalty {
         }
     }
 }
+
+/// The controllers by name, as the command line offers them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ControllerKind {
+    /// No control: the isolator is passive.
+    Off,
+    /// Eq 5.28 (acceleration case).
+    Pi,
+    /// Twisting sliding mode: eqs 5.29-5.30 (acceleration) or 5.33-5.34 (force).
+    Smc,
+    /// Eq 5.32 (force case).
+    Pid,
+    /// Feedback linearisation, eqs 5.35-5.37 (force case).
+    Fl,
+}
+
+impl ControllerKind {
+    /// Every kind, in command-line order.
+    pub const ALL: [ControllerKind; 5] = [
+        ControllerKind::Off,
+        ControllerKind::Pi,
+        ControllerKind::Smc,
+        ControllerKind::Pid,
+        ControllerKind::Fl,
+    ];
+
+    /// `off`, `pi`, `smc`, `pid`, `fl`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            ControllerKind::Off => "off",
+            ControllerKind::Pi => "pi",
+            ControllerKind::Smc => "smc",
+            ControllerKind::Pid => "pid",
+            ControllerKind::Fl => "fl",
+        }
+    }
+
+    /// Whether the kind exists for `case` (the thesis designs PI for `T_a` and PID, FL for
+    /// `T_f`; sliding mode and off for both).
+    pub fn fits(&self, case: Case) -> bool {
+        match self {
+            ControllerKind::Off | ControllerKind::Smc => true,
+            ControllerKind::Pi => case == Case::Acceleration,
+            ControllerKind::Pid | ControllerKind::Fl => case == Case::Force,
+        }
+    }
+}
+
+/// Every controller gain, with hevis's defaults (tuned on the default isolator at 1 kHz; see
+/// the crate README for the reductions they reach beside the thesis's).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Gains {
+    /// PI, `k_P,a` (V s^2/m).
+    pub kp_a: f64,
+    /// PI, `k_I,a` (V s/m).
+    pub ki_a: f64,
+    /// Acceleration sliding surface `gamma` (1/s).
+    pub gamma: f64,
+    /// Acceleration twisting `r1` (V).
+    pub r1: f64,
+    /// Acceleration twisting `r2` (V).
+    pub r2: f64,
+    /// PID and FL, `k_P,f` (V/N).
+    pub kp_f: f64,
+    /// PID and FL, `k_I,f` (V/(N s)).
+    pub ki_f: f64,
+    /// PID and FL, `k_D,f` (V s/N).
+    pub kd_f: f64,
+    /// Force sliding surface `lambda` (1/s).
+    pub lambda: f64,
+    /// Force twisting `r3` (V).
+    pub r3: f64,
+    /// Force twisting `r4` (V).
+    pub r4: f64,
+}
+
+impl Default for Gains {
+    fn default() -> Self {
+        Self {
+            kp_a: 0.01,
+            ki_a: 5.0,
+            gamma: 5.0,
+            r1: 0.03,
+            r2: 0.015,
+            kp_f: 0.001,
+            ki_f: 3.0,
+            kd_f: 0.0,
+            lambda: 1000.0,
+            r3: 0.08,
+            r4: 0.02,
+        }
+    }
+}
+
+/// A configured controller of any kind (no allocation, so sweeps build one per point).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum AnyController {
+    /// Eq 5.28.
+    Pi(AccelerationPi),
+    /// Eqs 5.29-5.30.
+    AccelerationSmc(AccelerationTwisting),
+    /// Eq 5.32.
+    Pid(ForcePid),
+    /// Eqs 5.33-5.34.
+    ForceSmc(ForceTwisting),
+    /// Eqs 5.35-5.37.
+    Fl(FeedbackLinearization),
+}
+
+impl AnyController {
+    /// The controller as a trait object.
+    pub fn as_dyn(&self) -> &dyn Controller {
+        match self {
+            AnyController::Pi(c) => c,
+            AnyController::AccelerationSmc(c) => c,
+            AnyController::Pid(c) => c,
+            AnyController::ForceSmc(c) => c,
+            AnyController::Fl(c) => c,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn amplifier_saturates_and_penalty_acts_beyond_the_limit() {
+        let amp = Amplifier::new(2.0, 1.5, 0.0).expect("amplifier");
+        assert_eq!(amp.command(0.5), 1.0);
+        assert_eq!(amp.command(10.0), 1.5);
+        assert_eq!(amp.command(-10.0), -1.5);
+        assert_eq!(amp.command(f64::NAN), 0.0);
+        let pe = Penalty::new(500.0, 2e-3).expect("penalty");
+        assert_eq!(pe.signal(1.9e-3), 0.0);
+        assert!((pe.signal(3e-3) + 0.5).abs() < 1e-12);
+        assert!((pe.signal(-3e-3) - 0.5).abs() < 1e-12);
+        assert!(Amplifier::new(0.0, 1.0, 0.0).is_err());
+        assert!(Penalty::new(1.0, 0.0).is_err());
+    }
+
+    #[test]
+    fn pid_runs_the_rectangle_rule_and_the_backward_difference() {
+        let pid = ForcePid {
+            kp: 2.0,
+            ki: 3.0,
+            kd: 5.0,
+        };
+        let mut state = [0.0; 2];
+        let at = |f: f64| Measurement {
+            force: f,
+            static_force: 100.0,
+            ..Default::default()
+        };
+        pid.start(&mut state, &at(100.0));
+        let dt = 0.01;
+        // e = 1, 3: S = 0.01, 0.04; de/dt = 100, 200.
+        let v1 = pid.control(&mut state, &at(101.0), dt);
+        assert!((v1 - (-2.0 - 3.0 * 0.01 - 5.0 * 100.0)).abs() < 1e-12);
+        let v2 = pid.control(&mut state, &at(103.0), dt);
+        assert!((v2 - (-6.0 - 3.0 * 0.04 - 5.0 * 200.0)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn twisting_signs_follow_the_surface() {
+        let smc = AccelerationTwisting {
+            gamma: 10.0,
+            r1: 0.3,
+            r2: 0.1,
+        };
+        let m = Measurement {
+            mass_displacement: 1e-3,
+            mass_velocity: 0.0,
+            mass_acceleration: 1.0,
+            ..Default::default()
+        };
+        // s = 0.01 > 0, ds = 1 > 0: full negative push.
+        assert!((smc.control(&mut [], &m, 1e-3) + 0.4).abs() < 1e-15);
+        let m = Measurement {
+            mass_acceleration: -1.0,
+            ..m
+        };
+        assert!((smc.control(&mut [], &m, 1e-3) + 0.2).abs() < 1e-15);
+        assert!(smc.check().is_ok());
+        assert!(AccelerationTwisting { r2: 0.3, ..smc }.check().is_err());
+        assert!(AccelerationTwisting { gamma: 0.0, ..smc }.check().is_err());
+    }
+}

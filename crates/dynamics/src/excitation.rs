@@ -135,6 +135,21 @@ impl RandomBase {
         self.band
     }
 
+    /// The components: `(angular frequency rad/s, displacement amplitude m, phase rad)`, with
+    /// `x(t) = sum A_k sin(w_k t + phi_k)`.
+    pub fn components(&self) -> impl Iterator<Item = (f64, f64, f64)> + '_ {
+        self.omegas
+            .iter()
+            .zip(&self.amplitudes)
+            .zip(&self.phases)
+            .map(|((&w, &a), &p)| (w, a, p))
+    }
+
+    /// The period after which the motion repeats, `N / (f_hi - f_lo)` (s).
+    pub fn period(&self) -> f64 {
+        self.omegas.len() as f64 / (self.band.1 - self.band.0)
+    }
+
     /// The long-run RMS acceleration `sqrt(sum (A_k w_k^2)^2 / 2)` (m/s^2).
     pub fn rms_acceleration(&self) -> f64 {
         let s: f64 = self

@@ -55,7 +55,11 @@
 //! being finite.
 
 use crate::air_spring::AirSpring;
-use crate::controller::{Amplifier, Case, Controller, Measurement, Penalty, MAX_CONTROLLER_STATES};
+use crate::controller::{
+    AccelerationPi, AccelerationTwisting, Amplifier, AnyController, Case, Controller,
+    ControllerKind, FeedbackLinearization, ForcePid, ForceTwisting, Gains, Measurement, Penalty,
+    MAX_CONTROLLER_STATES,
+};
 use crate::error::{finite, non_negative, positive, DynamicsError};
 use crate::excitation::{BaseMotion, HarmonicBase, RandomBase};
 use crate::friction::Friction;
@@ -1049,5 +1053,61 @@ impl Isolator {
             }
         }
         Ok(out)
+    }
+}
+
+impl Isolator {
+    /// The controller `kind` with `gains` for this isolator's case (`None` for
+    /// [`ControllerKind::Off`]); the feedback linearisation gets this isolator's own force,
+    /// pneumatic and friction models and amplifier gain.
+    pub fn controller(
+        &self,
+        kind: ControllerKind,
+        gains: &Gains,
+    ) -> Result<Option<AnyController>, DynamicsError> {
+        let case = self.params.case;
+        if !kind.fits(case) {
+            let hint = match case {
+                Case::Acceleration => "off, pi or smc",
+                Case::Force => "off, pid, smc or fl",
+            };
+            return Err(DynamicsError::Inconsistent(format!(
+                "controller {} is not defined for {} transmissibility (use {hint})",
+                kind.name(),
+                case_name(case)
+            )));
+        }
+        let pid = ForcePid {
+            kp: gains.kp_f,
+            ki: gains.ki_f,
+            kd: gains.kd_f,
+        };
+        Ok(match (kind, case) {
+            (ControllerKind::Off, _) => None,
+            (ControllerKind::Pi, _) => Some(AnyController::Pi(AccelerationPi {
+                kp: gains.kp_a,
+                ki: gains.ki_a,
+            })),
+            (ControllerKind::Smc, Case::Acceleration) => {
+                Some(AnyController::AccelerationSmc(AccelerationTwisting {
+                    gamma: gains.gamma,
+                    r1: gains.r1,
+                    r2: gains.r2,
+                }))
+            }
+            (ControllerKind::Smc, Case::Force) => Some(AnyController::ForceSmc(ForceTwisting {
+                lambda: gains.lambda,
+                r3: gains.r3,
+                r4: gains.r4,
+            })),
+            (ControllerKind::Pid, _) => Some(AnyController::Pid(pid)),
+            (ControllerKind::Fl, _) => Some(AnyController::Fl(FeedbackLinearization {
+                pid,
+                model: self.params.force_model,
+                air: self.air,
+                friction: self.params.friction,
+                amplifier_gain: self.params.amplifier.gain(),
+            })),
+        })
     }
 }
