@@ -31,6 +31,217 @@ pub enum Command {
     Force(ForceArgs),
     /// Merge sweep shards (with their manifests) into the table an unsharded run writes.
     Merge(MergeArgs),
+    /// Time-domain simulations.
+    #[command(subcommand)]
+    Simulate(SimulateCommand),
+    /// Fits of reduced models to hevis's own models.
+    #[command(subcommand)]
+    Fit(FitCommand),
+}
+
+/// `hevis simulate ...`
+#[derive(Debug, Subcommand)]
+pub enum SimulateCommand {
+    /// The twin-tube hydraulic damper under a sinusoidal stroke (thesis section 2.3): prints the
+    /// equivalent damping; -o writes the force loops.
+    Hydraulic(HydraulicArgs),
+    /// The hybrid damper F_t = F_v + F_E + F_r (eq 1.1): hydraulic, tubular machine and
+    /// friction under one stroke; prints each part's damping and the range over R_ext.
+    HybridDamper(HybridDamperArgs),
+    /// The active isolator (eqs 1.2-1.4, section 5.4): every flag of `hevis sweep isolator`
+    /// (constants); prints the settled result; -o writes the time series.
+    Isolator(crate::commands::simulate::IsolatorArgs),
+}
+
+/// `hevis fit ...`
+#[derive(Debug, Subcommand)]
+pub enum FitCommand {
+    /// Eqs 5.21-5.23 (F = a z^2 + b z + c + (d z + e) I) fitted by least squares to hevis's
+    /// stack model over a (gap, current) grid; prints the coefficients (z in mm) and the
+    /// residual statistics; -o writes the residual table.
+    StackForce(StackForceArgs),
+}
+
+/// The stroke and the run of a harmonic simulation.
+#[derive(Debug, Clone, Args)]
+pub struct StrokeArgs {
+    /// Stroke frequency (Hz).
+    #[arg(long)]
+    pub freq_hz: f64,
+    /// Stroke amplitude, zero to peak (mm).
+    #[arg(long)]
+    pub amp_mm: f64,
+    /// Cycles simulated and discarded before recording.
+    #[arg(long, default_value_t = 3)]
+    pub settle_cycles: usize,
+    /// Cycles recorded.
+    #[arg(long, default_value_t = 1)]
+    pub cycles: usize,
+    /// Samples per recorded cycle.
+    #[arg(long, default_value_t = 200)]
+    pub samples_per_cycle: usize,
+    /// Relative tolerance of the integrator.
+    #[arg(long, default_value_t = 1e-6)]
+    pub rtol: f64,
+    /// Integrator: bdf, tr-bdf2, esdirk34 (implicit) or tsit45 (explicit).
+    #[arg(long, default_value = "bdf")]
+    pub method: String,
+    /// Write the loop to FILE (.csv or .mcap).
+    #[arg(short = 'o', long = "output")]
+    pub output: Option<PathBuf>,
+    /// Output format when the extension does not say (csv or mcap).
+    #[arg(long)]
+    pub format: Option<String>,
+}
+
+/// Overrides of the reference twin-tube damper's parameters (unset: the library default, which
+/// gives 1300 N s/m at 10 Hz, 4 mm).
+#[derive(Debug, Clone, Args)]
+pub struct TwinTubeArgs {
+    /// Gas charge, gauge (psi) [default: 80].
+    #[arg(long)]
+    pub gas_pressure_psi: Option<f64>,
+    /// Gas volume at rest (cm3) [default: 35].
+    #[arg(long)]
+    pub gas_volume_cm3: Option<f64>,
+    /// Reservoir's upper part, gas and oil (cm3) [default: 60].
+    #[arg(long)]
+    pub reservoir_upper_cm3: Option<f64>,
+    /// Reservoir's lower part (cm3) [default: 40].
+    #[arg(long)]
+    pub reservoir_lower_cm3: Option<f64>,
+    /// Chamber D below the piston at rest (cm3) [default: 40.54].
+    #[arg(long)]
+    pub compression_chamber_cm3: Option<f64>,
+    /// Chamber E above the piston at rest (cm3) [default: 30.40].
+    #[arg(long)]
+    pub extension_chamber_cm3: Option<f64>,
+    /// Piston (= bore) diameter (mm) [default: 25.4].
+    #[arg(long)]
+    pub piston_diameter_mm: Option<f64>,
+    /// Rod diameter (mm) [default: 12.7].
+    #[arg(long)]
+    pub rod_diameter_mm: Option<f64>,
+    /// Piston orifice area (mm2) [default: 1].
+    #[arg(long)]
+    pub piston_orifice_mm2: Option<f64>,
+    /// External valve's fully open area (mm2) [default: 0.5].
+    #[arg(long)]
+    pub external_valve_area_mm2: Option<f64>,
+    /// External valve opening, 0 (shut) to 1 [default: 0.5].
+    #[arg(long)]
+    pub external_valve_opening: Option<f64>,
+    /// External valve direction: both, compression or intake [default: compression].
+    #[arg(long)]
+    pub external_valve_direction: Option<String>,
+    /// Oil's effective bulk modulus (Pa) [default: 1.5e9].
+    #[arg(long)]
+    pub bulk_modulus: Option<f64>,
+    /// Oil's dynamic viscosity (Pa s) [default: 0.018].
+    #[arg(long)]
+    pub viscosity: Option<f64>,
+    /// Gas polytropic index, in [1, 5/3] [default: 1.4].
+    #[arg(long)]
+    pub polytropic_index: Option<f64>,
+}
+
+/// Arguments of `hevis simulate hydraulic`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct HydraulicArgs {
+    /// The stroke and the run.
+    #[command(flatten)]
+    pub stroke: StrokeArgs,
+    /// The damper.
+    #[command(flatten)]
+    pub damper: TwinTubeArgs,
+}
+
+/// Arguments of `hevis simulate hybrid-damper`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct HybridDamperArgs {
+    /// The stroke and the run.
+    #[command(flatten)]
+    pub stroke: StrokeArgs,
+    /// The hydraulic part.
+    #[command(flatten)]
+    pub damper: TwinTubeArgs,
+    /// Load resistance per coil or per load branch (ohm; 0 = short circuit).
+    #[arg(long, default_value_t = 0.0, conflicts_with = "open")]
+    pub r_ext_ohm: f64,
+    /// Leave the coils open (no electromagnetic force).
+    #[arg(long)]
+    pub open: bool,
+    /// Coil connection: standard (each coil on its own load), star or delta.
+    #[arg(long, default_value = "standard")]
+    pub connection: String,
+    /// The machine: built (245 turns, 5.3e7 S/m, as tested) or designed (275 turns).
+    #[arg(long, default_value = "built")]
+    pub machine: String,
+    /// Radial gap-flux profile of the coil-by-coil model: square or smoothed.
+    #[arg(long, default_value = "square")]
+    pub profile: String,
+    /// Mean armature position relative to the stator centre (mm).
+    #[arg(long, default_value_t = 0.0)]
+    pub armature_offset_mm: f64,
+    /// Seal friction, Coulomb c_c (N).
+    #[arg(long = "friction-coulomb-N", default_value_t = 10.0)]
+    pub friction_coulomb_n: f64,
+    /// Seal friction, viscous c_v (N s/m).
+    #[arg(long = "friction-viscous-N-s-per-m", default_value_t = 0.0)]
+    pub friction_viscous_n_s_per_m: f64,
+    /// Friction regularisation velocity v_s of tanh(v / v_s) (mm/s).
+    #[arg(long, default_value_t = 1.0)]
+    pub friction_velocity_mm_per_s: f64,
+}
+
+/// Arguments of `hevis fit stack-force`.
+#[derive(Debug, Args)]
+#[command(allow_negative_numbers = true)]
+pub struct StackForceArgs {
+    /// Magnet share b/a of the radial room, in (0, 1).
+    #[arg(long, default_value_t = 0.6)]
+    pub b_over_a: f64,
+    /// Bore ratio d/c, in (0, 1).
+    #[arg(long, default_value_t = 1.0 / 12.0)]
+    pub d_over_c: f64,
+    /// Stack height e (mm).
+    #[arg(long, default_value_t = 25.0)]
+    pub e_mm: f64,
+    /// Stack outer radius c (mm).
+    #[arg(long, default_value_t = 60.0)]
+    pub c_mm: f64,
+    /// Magnet remanence B_rem (T).
+    #[arg(long = "brem-T", default_value_t = 1.3)]
+    pub brem_t: f64,
+    /// Coil wire gauge (AWG).
+    #[arg(long, default_value_t = 28.0)]
+    pub awg: f64,
+    /// Copper fill factor of the coil window.
+    #[arg(long, default_value_t = 0.6)]
+    pub fill_factor: f64,
+    /// Gauss-Legendre order of the coils' radial integrals.
+    #[arg(long, default_value_t = 8)]
+    pub coil_order: usize,
+    /// Smallest gap of the grid (mm).
+    #[arg(long, default_value_t = 3.0)]
+    pub gap_min_mm: f64,
+    /// Largest gap of the grid (mm).
+    #[arg(long, default_value_t = 10.5)]
+    pub gap_max_mm: f64,
+    /// Gaps in the grid.
+    #[arg(long, default_value_t = 16)]
+    pub gaps: usize,
+    /// Currents run from -current_max_A to +current_max_A (A).
+    #[arg(long = "current-max-A", default_value_t = 2.5)]
+    pub current_max_a: f64,
+    /// Currents in the grid.
+    #[arg(long, default_value_t = 11)]
+    pub currents: usize,
+    /// Write the residual table to FILE (.csv).
+    #[arg(short = 'o', long = "output")]
+    pub output: Option<PathBuf>,
 }
 
 /// Arguments of `hevis merge`.

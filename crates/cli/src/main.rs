@@ -1,7 +1,7 @@
 //! The `hevis` binary: parses the command line and dispatches to `hevis_cli`.
 
 use clap::{CommandFactory, FromArgMatches};
-use hevis_cli::args::{Cli, Command, KernelCommand};
+use hevis_cli::args::{Cli, Command, FitCommand, KernelCommand, SimulateCommand};
 use hevis_cli::commands;
 use hevis_cli::UsageError;
 use std::process::ExitCode;
@@ -33,6 +33,18 @@ fn main() -> ExitCode {
                     Command::Field(a) => commands::field::run(a, &mut out, &mut err),
                     Command::Force(a) => commands::force::run(a, &mut out),
                     Command::Merge(a) => commands::merge::run(&a.output, &a.shards),
+                    Command::Simulate(SimulateCommand::Hydraulic(a)) => {
+                        commands::simulate::hydraulic(a, &mut out)
+                    }
+                    Command::Simulate(SimulateCommand::HybridDamper(a)) => {
+                        commands::simulate::hybrid_damper(a, &mut out)
+                    }
+                    Command::Simulate(SimulateCommand::Isolator(a)) => {
+                        commands::simulate::isolator(a, &mut out)
+                    }
+                    Command::Fit(FitCommand::StackForce(a)) => {
+                        commands::fit::stack_force(a, &mut out, &mut err)
+                    }
                 }
             }
             Err(e) => e.exit(),

@@ -135,10 +135,11 @@ impl HybridResponse {
             fr += p.friction * s.velocity;
             v2 += s.velocity * s.velocity;
         }
+        // `+ 0.0` turns the -0 of a part that does nothing into 0.
         DampingParts {
-            hydraulic: -fv / v2,
-            electromagnetic: -fe / v2,
-            friction: -fr / v2,
+            hydraulic: -fv / v2 + 0.0,
+            electromagnetic: -fe / v2 + 0.0,
+            friction: -fr / v2 + 0.0,
         }
     }
 }

@@ -677,6 +677,7 @@ pub(crate) struct Runner<'a> {
     peaks: Peaks,
     sample_time: f64,
     current_at_sample: f64,
+    controller_start: f64,
 }
 
 impl<'a> Runner<'a> {
@@ -721,6 +722,7 @@ impl<'a> Runner<'a> {
             peaks: Peaks::new(),
             sample_time: 0.0,
             current_at_sample: iso.current_index.map_or(0.0, |i| initial[i]),
+            controller_start: 0.0,
         })
     }
 
@@ -806,7 +808,10 @@ impl<'a> Runner<'a> {
         }
         let m = self.iso.measurement(self.time, base, &o);
         let p = &self.iso.params;
-        if let Some(c) = self.controller {
+        let active = self
+            .controller
+            .filter(|_| self.time >= self.controller_start);
+        if let Some(c) = active {
             let k = c.state_len();
             if !self.started {
                 c.start(&mut self.controller_state[..k], &m);
@@ -1014,7 +1019,22 @@ impl Isolator {
         duration: f64,
         every: usize,
     ) -> Result<Vec<SeriesSample>, DynamicsError> {
+        self.time_series_switched(controller, motion, initial, duration, every, 0.0)
+    }
+
+    /// [`Isolator::time_series`] with the controller switched on at `controller_start` (s),
+    /// the isolator passive before (as in thesis figures 6.6a and 6.9a).
+    pub fn time_series_switched(
+        &self,
+        controller: Option<&dyn Controller>,
+        motion: &dyn BaseMotion,
+        initial: Option<&[f64]>,
+        duration: f64,
+        every: usize,
+        controller_start: f64,
+    ) -> Result<Vec<SeriesSample>, DynamicsError> {
         positive("duration", duration)?;
+        non_negative("controller start", controller_start)?;
         let every = every.max(1);
         let rest = vec![0.0; self.plant_len];
         let initial = initial.unwrap_or(&rest);
@@ -1026,6 +1046,7 @@ impl Isolator {
             )));
         }
         let mut runner = Runner::new(self, controller, motion, 0.0, initial)?;
+        runner.controller_start = controller_start;
         let ts = self.params.sample_period;
         let samples = (duration / ts).floor() as u64;
         let mut out = Vec::with_capacity((samples / every as u64 + 1) as usize);

@@ -1,9 +1,11 @@
 //! One module per command; each maps parsed flags onto library calls and writes a table.
 
 pub mod field;
+pub mod fit;
 pub mod force;
 pub mod kernel;
 pub mod merge;
+pub mod simulate;
 pub mod sweep;
 
 use crate::UsageError;
