@@ -8,9 +8,12 @@
 //! - [`suspension`]: the hybrid quarter-car suspension (thesis chapter 4): exact H2 and
 //!   band-limited objectives, NSGA-II, Bode and bump responses;
 //! - [`hydraulics`]: the twin-tube hydraulic damper (thesis section 2.3) and the pneumatic
-//!   spring (section 5.3), with the stiff integrators they need.
+//!   spring (section 5.3), with the stiff integrators they need;
+//! - [`dynamics`]: the hybrid damper assembled (eq 1.1) and the active n-stack isolator under
+//!   control (eqs 1.2-1.4, sections 5.3-5.4).
 #![deny(missing_docs)]
 
+pub use hevis_dynamics as dynamics;
 pub use hevis_hydraulics as hydraulics;
 pub use hevis_magnetics as magnetics;
 pub use hevis_suspension as suspension;

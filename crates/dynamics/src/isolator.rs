@@ -701,7 +701,16 @@ impl<'a> Runner<'a> {
         }
         let mut state = [0.0; MAX_STATE];
         state[..iso.plant_len].copy_from_slice(&initial[..iso.plant_len]);
-        let substeps = iso.substeps(motion.highest_frequency());
+        let mut substeps = iso.substeps(motion.highest_frequency());
+        // The coil current enters the stages in closed form, but its step at each sample is a
+        // transient of time constant tau_a that the force (and the output's quadratures)
+        // follow: RK4 resolves it to 1e-5 of the response with h <= tau_a / 2 (1e-3 with
+        // h = tau_a, measured against scipy's DOP853 at rtol 1e-10).
+        let tau = iso.params.amplifier.time_constant();
+        if controller.is_some() && tau > 0.0 {
+            let by_current = (2.0 * iso.params.sample_period / tau).ceil() as usize;
+            substeps = substeps.max(by_current);
+        }
         Ok(Self {
             iso,
             controller,

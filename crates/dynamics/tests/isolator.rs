@@ -458,3 +458,51 @@ fn bad_inputs_are_typed_errors() {
         Err(DynamicsError::Unstable(_))
     ));
 }
+
+#[test]
+fn sampled_loop_agrees_with_the_scipy_peer() {
+    // scripts/reference_isolator_sampled.py: the same equations integrated by DOP853 at
+    // rtol 1e-10 between samples, after 6 s of settling.
+    let path = format!(
+        "{}/../../tests/data/isolator_sampled_scipy.csv",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let mut reader = csv::Reader::from_path(&path).expect("peer table");
+    let gains = Gains::default();
+    let mut rows = 0;
+    for record in reader.records() {
+        let r = record.expect("row");
+        let case = match &r[0] {
+            "accel" => Case::Acceleration,
+            _ => Case::Force,
+        };
+        let kind = match &r[1] {
+            "off" => ControllerKind::Off,
+            "pi" => ControllerKind::Pi,
+            _ => ControllerKind::Pid,
+        };
+        let f: f64 = r[2].parse().expect("freq");
+        let want: f64 = r[3].parse().expect("transmissibility");
+        let iso = Isolator::new(IsolatorParams {
+            case,
+            ..Default::default()
+        })
+        .expect("isolator");
+        let c = iso.controller(kind, &gains).expect("builds");
+        let got = iso
+            .harmonic_response(
+                c.as_ref().map(|c| c.as_dyn()),
+                HarmonicBase::new(0.5e-3, f).expect("stroke"),
+                &HarmonicRunOptions::default(),
+            )
+            .expect("runs")
+            .transmissibility;
+        assert!(
+            (got / want - 1.0).abs() < 1e-4,
+            "{case:?} {} {f} Hz: hevis {got}, scipy {want}",
+            kind.name()
+        );
+        rows += 1;
+    }
+    assert_eq!(rows, 6);
+}
