@@ -1,8 +1,9 @@
 """Plot the twin-tube damper's force-displacement and force-velocity loops from hevis's CSV.
 
 The CSV comes from hevis itself:
-    cargo run --release -p hevis-hydraulics --example hydraulic_loop -- 10 4 docs/hydraulic_loop_10hz_4mm.csv
+    hevis simulate hydraulic --freq-hz 10 --amp-mm 4 -o docs/hydraulic_loop_10hz_4mm.csv
     python3 scripts/plot_hydraulic_loop.py docs/hydraulic_loop_10hz_4mm.csv docs/hydraulic_loop_10hz_4mm.png
+(the example `hydraulic_loop`'s CSV, with displacement_m, is read too).
 """
 import csv
 import sys
@@ -16,7 +17,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 def main(path_in: str, path_out: str) -> None:
     with open(path_in, newline="") as f:
         rows = list(csv.DictReader(f))
-    x_mm = [1e3 * float(r["displacement_m"]) for r in rows]
+    if "displacement_mm" in rows[0]:
+        x_mm = [float(r["displacement_mm"]) for r in rows]
+    else:
+        x_mm = [1e3 * float(r["displacement_m"]) for r in rows]
     v = [float(r["velocity_m_per_s"]) for r in rows]
     force = [float(r["force_N"]) for r in rows]
     fig, (a, b) = plt.subplots(1, 2, figsize=(10, 4), constrained_layout=True)

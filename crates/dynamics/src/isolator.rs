@@ -44,8 +44,12 @@
 //! sampling. A cycle boundary that falls inside a sub-step splits it.
 //!
 //! A harmonic run starts from the linearised passive system's periodic solution (so the
-//! passive transient is only the nonlinearity's), then runs whole cycles until two successive
-//! cycles' first harmonics agree to the settling tolerance, then averages the recorded cycles.
+//! passive transient is only the nonlinearity's), then runs whole cycles until the first
+//! harmonic agrees to the settling tolerance twice in a row, then averages the recorded cycles.
+//! With a controller the comparison is between averages over windows of cycles that fit the
+//! sample grid (its beat: the steady state of a sampled loop repeats only when a whole number
+//! of samples fits in a whole number of cycles, and jitters by about 1e-3 from cycle to cycle
+//! otherwise), judged against the larger of the response and a tenth of the passive one.
 //! The transmissibility is the first-harmonic amplitude ratio of output to base acceleration.
 //! A random run starts at rest, discards a settling time, and gives the RMS ratio (means removed).
 //!
@@ -512,7 +516,7 @@ impl Isolator {
     /// RK4 sub-steps per sample for a motion whose highest frequency is `f` (Hz).
     pub fn substeps(&self, highest_frequency: f64) -> usize {
         let ts = self.params.sample_period;
-        let by_excitation = 1.0 / (64.0 * highest_frequency);
+        let by_excitation = 1.0 / (128.0 * highest_frequency);
         let by_plant = 0.5 / self.fastest_rate.max(1e-300);
         let h = by_excitation.min(by_plant);
         ((ts / h).ceil() as usize).max(1)
@@ -542,31 +546,39 @@ pub fn case_name(case: Case) -> &'static str {
 /// is not periodic.
 pub const NONSMOOTH_SETTLE_TOLERANCE: f64 = 1e-2;
 
-/// Longest beat searched (cycles).
-const MAX_BEAT: usize = 50;
+/// The settling tolerance of a smooth controller whose sample grid does not repeat within
+/// [`MAX_BEAT_TIME`] (the steady state is then quasi-periodic).
+pub const SAMPLED_SETTLE_TOLERANCE: f64 = 1e-3;
 
-/// The number of excitation cycles after which the sample grid repeats: the smallest `p` in
-/// `1..=50` with `p T / T_s` a whole number (to 1e-9 of it), else the `p` that comes closest.
-fn beat_cycles(period: f64, sample_period: f64) -> usize {
+/// Longest window of cycles averaged to follow the sample grid's beat (s).
+pub const MAX_BEAT_TIME: f64 = 1.0;
+
+/// The window of excitation cycles that best fits the sample grid: the smallest `p` with
+/// `p T <= MAX_BEAT_TIME` (at least 1) for which `p T / T_s` is a whole number to 1e-9, with
+/// `true`; else the `p` in that range whose `p T / T_s` comes closest to a whole number, with
+/// `false`.
+fn beat_cycles(period: f64, sample_period: f64) -> (usize, bool) {
     let ratio = period / sample_period;
+    let longest = ((MAX_BEAT_TIME / period).floor() as usize).max(1);
     let mut best = (1, f64::INFINITY);
-    for p in 1..=MAX_BEAT {
+    for p in 1..=longest {
         let samples = p as f64 * ratio;
         let miss = (samples - samples.round()).abs();
         if miss <= 1e-9 * samples {
-            return p;
+            return (p, true);
         }
-        if miss < best.1 {
+        if miss < best.1 - 1e-12 {
             best = (p, miss);
         }
     }
-    best.0
+    (best.0, false)
 }
 
 /// How harmonic runs settle and record.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HarmonicRunOptions {
-    /// Relative change of the first harmonic between two cycles below which a run has settled.
+    /// Relative change of the first harmonic between two cycles (or two beats of the sample
+    /// grid) below which a run has settled.
     pub settle_tolerance: f64,
     /// Longest settling time before recording anyway (s); the result says it did not settle.
     pub max_settle_time: f64,
@@ -577,8 +589,8 @@ pub struct HarmonicRunOptions {
 }
 
 impl Default for HarmonicRunOptions {
-    /// Tolerance 1e-4 (1e-2 for sliding modes), at most 10 s of settling, 4 recorded cycles,
-    /// periodic start.
+    /// Tolerance 1e-4 (at least 1e-3 for a sampled loop whose grid does not repeat within 1 s,
+    /// 1e-2 for sliding modes), at most 10 s of settling, 4 recorded cycles, periodic start.
     fn default() -> Self {
         Self {
             settle_tolerance: 1e-4,
@@ -922,14 +934,31 @@ impl Isolator {
             vec![0.0; self.plant_len]
         };
         let mut runner = Runner::new(self, controller, &excitation, omega, &initial)?;
-        // The sampled loop's steady state repeats after `beat` cycles, when a whole number of
-        // samples fits in them (66.67 samples a cycle at 15 Hz and 1 kHz: 3 cycles); cycles are
-        // compared `beat` apart and recorded in whole beats.
-        let beat = beat_cycles(period, self.params.sample_period);
-        let tolerance = match controller {
-            Some(c) if !c.smooth() => options.settle_tolerance.max(NONSMOOTH_SETTLE_TOLERANCE),
-            _ => options.settle_tolerance,
+        // The sampled loop's steady state repeats after `beat` cycles when a whole number of
+        // samples fits in them (66.67 samples a cycle at 15 Hz and 1 kHz: 3 cycles). Otherwise
+        // it is only quasi-periodic: each cycle meets the samples at another phase, and its
+        // first harmonic jitters by some 1e-3 (PID at 11.3 Hz and 1 kHz). Cycles are therefore
+        // averaged over the window of at most MAX_BEAT_TIME that comes closest to a whole
+        // number of samples (the beat itself when there is one), successive windows compared,
+        // and the recording made of whole windows. A passive run does not see the sample grid.
+        let (beat, exact) = beat_cycles(period, self.params.sample_period);
+        let repeats = exact;
+        let window = match controller {
+            Some(_) => beat,
+            None => 1,
         };
+        let tolerance = match controller {
+            None => options.settle_tolerance,
+            Some(c) if !c.smooth() => options.settle_tolerance.max(NONSMOOTH_SETTLE_TOLERANCE),
+            Some(_) if repeats => options.settle_tolerance,
+            Some(_) => options.settle_tolerance.max(SAMPLED_SETTLE_TOLERANCE),
+        };
+        // Changes are judged against the larger of the response and a tenth of the passive
+        // linearised response: a controller that removes 99 % of the motion leaves a residual
+        // whose own sampling jitter is large relative to it but not to the motion removed.
+        let floor = 0.1
+            * crate::linear::passive_transmissibility(self, omega).unwrap_or(0.0)
+            * excitation.acceleration_amplitude();
         let mut history: Vec<Complex<f64>> = Vec::new();
         let mut agreed = 0;
         let mut cycle = 0u64;
@@ -941,15 +970,24 @@ impl Isolator {
             let q1 = runner.quadratures();
             let h = Complex::new(q1[Q_COS] - q0[Q_COS], -(q1[Q_SIN] - q0[Q_SIN])) * (2.0 / period);
             q0 = q1;
-            if history.len() >= beat {
-                let prev = history[history.len() - beat];
-                if (h - prev).norm() <= tolerance * h.norm().max(1e-300) {
+            history.push(h);
+            if history.len() >= 2 * window {
+                let n = history.len();
+                let mean = |r: core::ops::Range<usize>| {
+                    history[r].iter().sum::<Complex<f64>>() / window as f64
+                };
+                let h = mean(n - window..n);
+                let prev = mean(n - 2 * window..n - window);
+                let scale = match controller {
+                    Some(_) => h.norm().max(floor),
+                    None => h.norm(),
+                };
+                if (h - prev).norm() <= tolerance * scale.max(1e-300) {
                     agreed += 1;
                 } else {
                     agreed = 0;
                 }
             }
-            history.push(h);
             if agreed >= 2 {
                 break true;
             }
@@ -960,7 +998,7 @@ impl Isolator {
         let settle_time = runner.time;
         let start = runner.quadratures();
         runner.peaks = Peaks::new();
-        let recorded = options.recorded_cycles.div_ceil(beat) * beat;
+        let recorded = options.recorded_cycles.div_ceil(window) * window;
         let t_end = (cycle + recorded as u64) as f64 * period;
         runner.advance_to(t_end)?;
         let end = runner.quadratures();
