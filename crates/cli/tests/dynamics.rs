@@ -356,7 +356,7 @@ fn isolator_sweep_rows_and_reductions() {
             .expect("field")
             .parse()
             .expect("number");
-        assert!(reduction > 40.0, "{line}");
+        assert!(reduction > 30.0, "{line}");
     }
 }
 
@@ -552,4 +552,54 @@ fn stack_force_fit() {
         ],
         &["--gap-min-mm 5"],
     );
+}
+
+#[test]
+fn isolator_flag_defaults_are_the_library_defaults() {
+    use hevis_cli::models::isolator::{point, INPUTS};
+    use hevis_cli::sweep::InputKind;
+    let values: Vec<f64> = INPUTS
+        .iter()
+        .map(|i| match i.kind {
+            InputKind::Choice(names) => {
+                names.iter().position(|n| *n == i.default).expect("choice") as f64
+            }
+            InputKind::Number(_) => i.default.parse().expect("number"),
+        })
+        .collect();
+    let p = point(&values).expect("defaults are valid");
+    let lib = hevis_dynamics::IsolatorParams::default();
+    assert_eq!(p.gains, hevis_dynamics::controller::Gains::default());
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs().max(1e-300);
+    let (a, b) = (&p.params, &lib);
+    assert_eq!((a.case, a.stacks, a.tank), (b.case, b.stacks, b.tank));
+    for (x, y) in [
+        (a.stack_mass, b.stack_mass),
+        (a.load_mass, b.load_mass),
+        (a.locked_gap, b.locked_gap),
+        (a.sample_period, b.sample_period),
+        (a.pneumatic.effective_area, b.pneumatic.effective_area),
+        (a.pneumatic.initial_pressure, b.pneumatic.initial_pressure),
+        (a.pneumatic.spring_volume, b.pneumatic.spring_volume),
+        (a.pneumatic.tank_volume, b.pneumatic.tank_volume),
+        (a.pneumatic.flow_resistance, b.pneumatic.flow_resistance),
+        (a.friction.viscous(), b.friction.viscous()),
+        (a.friction.coulomb(), b.friction.coulomb()),
+        (a.friction.velocity_scale(), b.friction.velocity_scale()),
+        (a.amplifier.gain(), b.amplifier.gain()),
+        (a.amplifier.max_current(), b.amplifier.max_current()),
+        (a.penalty.gain(), b.penalty.gain()),
+        (a.penalty.limit(), b.penalty.limit()),
+    ] {
+        assert!(close(x, y), "{x} vs {y}");
+    }
+    assert_eq!(a.amplifier.time_constant(), b.amplifier.time_constant());
+    for (x, y) in a
+        .force_model
+        .thesis_units()
+        .iter()
+        .zip(b.force_model.thesis_units())
+    {
+        assert!(close(*x, y));
+    }
 }

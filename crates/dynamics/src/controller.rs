@@ -451,12 +451,14 @@ impl Amplifier {
 }
 
 impl Default for Amplifier {
-    /// 1 A/V, +-2.5 A (the thesis's current limits, section 6.1.2), 0.5 ms current loop.
+    /// 1 A/V, +-2.5 A (the thesis's current limits, section 6.1.2), an ideal current source
+    /// (the thesis's current-mode amplifier). A current loop of finite bandwidth `tau_a > 0`
+    /// costs integrator sub-steps of at most `tau_a / 2` while a controller runs.
     fn default() -> Self {
         Self {
             gain: 1.0,
             max_current: 2.5,
-            time_constant: 0.5e-3,
+            time_constant: 0.0,
         }
     }
 }
@@ -588,7 +590,7 @@ impl Default for Gains {
             ki_f: 3.0,
             kd_f: 0.0,
             lambda: 1000.0,
-            r3: 0.08,
+            r3: 0.06,
             r4: 0.02,
         }
     }

@@ -150,7 +150,8 @@ impl Default for IsolatorParams {
     /// Two stacks (the prototype), 2 kg top stack, 60 kg load (the nominal 600 N), Table 5.3
     /// force law, [`default_pneumatic`] with its tank, 150 N s/m viscous and 2 N Coulomb friction
     /// over 1 mm/s (the o-ring and the bushing; the thesis gives no values), the default
-    /// [`Amplifier`] and [`Penalty`], a 4 mm locked gap, 1 kHz sampling.
+    /// [`Amplifier`] (an ideal current source, +-2.5 A) and [`Penalty`], a 4 mm locked gap,
+    /// 1 kHz sampling.
     fn default() -> Self {
         Self {
             case: Case::Acceleration,
@@ -669,11 +670,19 @@ pub struct SeriesSample {
 }
 
 /// The sampled closed loop, stepped by RK4 with quadratures.
+/// The time-only inputs of one RK4 stage.
+struct Stage {
+    base: [f64; 3],
+    current: f64,
+    sin: f64,
+    cos: f64,
+}
+
 pub(crate) struct Runner<'a> {
     iso: &'a Isolator,
     controller: Option<&'a dyn Controller>,
     motion: &'a dyn BaseMotion,
-    omega: f64,
+    harmonic: Option<HarmonicBase>,
     state: [f64; MAX_STATE],
     controller_state: [f64; MAX_CONTROLLER_STATES],
     len: usize,
@@ -697,7 +706,7 @@ impl<'a> Runner<'a> {
         iso: &'a Isolator,
         controller: Option<&'a dyn Controller>,
         motion: &'a dyn BaseMotion,
-        omega: f64,
+        harmonic: Option<HarmonicBase>,
         initial: &[f64],
     ) -> Result<Self, DynamicsError> {
         if let Some(c) = controller {
@@ -727,7 +736,7 @@ impl<'a> Runner<'a> {
             iso,
             controller,
             motion,
-            omega,
+            harmonic,
             state,
             controller_state: [0.0; MAX_CONTROLLER_STATES],
             len: iso.plant_len + QUADRATURES,
@@ -762,21 +771,44 @@ impl<'a> Runner<'a> {
         }
     }
 
-    fn derivative(&self, t: f64, y: &[f64], dy: &mut [f64]) -> PlantOutputs {
+    /// What a stage needs that depends on time only: the base motion, the coil current and the
+    /// quadratures' weights. RK4's two middle stages share them.
+    #[inline]
+    fn stage(&self, t: f64) -> Stage {
         let base = self.motion.at(t);
+        let (s, c) = match self.harmonic {
+            // The weights are the base motion's own phase.
+            Some(h) => (
+                base[0] / h.amplitude(),
+                base[1] / (h.amplitude() * h.angular_frequency()),
+            ),
+            None => (0.0, 0.0),
+        };
+        Stage {
+            base,
+            current: self.current_at(t),
+            sin: s,
+            cos: c,
+        }
+    }
+
+    #[inline]
+    fn derivative(&self, stage: &Stage, y: &[f64], dy: &mut [f64]) -> PlantOutputs {
         let np = self.iso.plant_len;
-        let current = self.current_at(t);
-        let o =
-            self.iso
-                .evaluate_with_current(base, &y[..np], current, self.command, &mut dy[..np]);
+        let o = self.iso.evaluate_with_current(
+            stage.base,
+            &y[..np],
+            stage.current,
+            self.command,
+            &mut dy[..np],
+        );
         let out = self.iso.output(&o);
-        let (s, c) = (self.omega * t).sin_cos();
         dy[np + Q_MEAN] = out;
-        dy[np + Q_COS] = out * c;
-        dy[np + Q_SIN] = out * s;
+        dy[np + Q_COS] = out * stage.cos;
+        dy[np + Q_SIN] = out * stage.sin;
         dy[np + Q_SQUARE] = out * out;
         dy[np + Q_CURRENT_SQUARE] = o.current * o.current;
-        dy[np + Q_BASE_SQUARE] = base[2] * base[2];
+        dy[np + Q_BASE_SQUARE] = stage.base[2] * stage.base[2];
         o
     }
 
@@ -789,24 +821,27 @@ impl<'a> Runner<'a> {
         let mut k3 = [0.0; MAX_STATE];
         let mut k4 = [0.0; MAX_STATE];
         let mut y = [0.0; MAX_STATE];
-        self.derivative(t, &y0[..n], &mut k1[..n]);
+        let start = self.stage(t);
+        let middle = self.stage(t + 0.5 * h);
+        let end = self.stage(t + h);
+        self.derivative(&start, &y0[..n], &mut k1[..n]);
         for i in 0..n {
             y[i] = y0[i] + 0.5 * h * k1[i];
         }
-        self.derivative(t + 0.5 * h, &y[..n], &mut k2[..n]);
+        self.derivative(&middle, &y[..n], &mut k2[..n]);
         for i in 0..n {
             y[i] = y0[i] + 0.5 * h * k2[i];
         }
-        self.derivative(t + 0.5 * h, &y[..n], &mut k3[..n]);
+        self.derivative(&middle, &y[..n], &mut k3[..n]);
         for i in 0..n {
             y[i] = y0[i] + h * k3[i];
         }
-        self.derivative(t + h, &y[..n], &mut k4[..n]);
+        self.derivative(&end, &y[..n], &mut k4[..n]);
         for i in 0..n {
             self.state[i] = y0[i] + h / 6.0 * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
         }
         if let Some(i) = self.iso.current_index {
-            self.state[i] = self.current_at(t + h);
+            self.state[i] = end.current;
         }
         self.steps += 1;
     }
@@ -933,7 +968,7 @@ impl Isolator {
         } else {
             vec![0.0; self.plant_len]
         };
-        let mut runner = Runner::new(self, controller, &excitation, omega, &initial)?;
+        let mut runner = Runner::new(self, controller, &excitation, Some(excitation), &initial)?;
         // The sampled loop's steady state repeats after `beat` cycles when a whole number of
         // samples fits in them (66.67 samples a cycle at 15 Hz and 1 kHz: 3 cycles). Otherwise
         // it is only quasi-periodic: each cycle meets the samples at another phase, and its
@@ -1033,7 +1068,7 @@ impl Isolator {
         non_negative("random settling time", settle)?;
         positive("random duration", duration)?;
         let initial = vec![0.0; self.plant_len];
-        let mut runner = Runner::new(self, controller, excitation, 0.0, &initial)?;
+        let mut runner = Runner::new(self, controller, excitation, None, &initial)?;
         runner.advance_to(settle)?;
         let start = runner.quadratures();
         runner.peaks = Peaks::new();
@@ -1092,7 +1127,7 @@ impl Isolator {
                 self.plant_len
             )));
         }
-        let mut runner = Runner::new(self, controller, motion, 0.0, initial)?;
+        let mut runner = Runner::new(self, controller, motion, None, initial)?;
         runner.controller_start = controller_start;
         let ts = self.params.sample_period;
         let samples = (duration / ts).floor() as u64;
