@@ -603,3 +603,38 @@ fn isolator_flag_defaults_are_the_library_defaults() {
         assert!(close(*x, y));
     }
 }
+
+#[test]
+fn isolator_force_case_without_tank_or_current_loop() {
+    // Two stacks, top locked, no tank, ideal amplifier: a plant without states.
+    let text = stdout_of(&[
+        "sweep",
+        "isolator",
+        "--case",
+        "force",
+        "--tank-volume-l",
+        "0",
+        "--controller",
+        "list:off,pid,smc,fl",
+        "--freq-hz",
+        "list:5,20",
+        "--columns",
+        ISOLATOR_COLUMNS,
+        "-q",
+    ]);
+    assert_eq!(text.lines().count(), 9, "{text}");
+    let text = stdout_of(&[
+        "sweep",
+        "isolator",
+        "--stacks",
+        "3",
+        "--controller",
+        "list:pi,smc",
+        "--freq-hz",
+        "5",
+        "--columns",
+        ISOLATOR_COLUMNS,
+        "-q",
+    ]);
+    assert_eq!(text.lines().count(), 3, "{text}");
+}

@@ -148,6 +148,10 @@ pub fn passive_phasor(
     omega: f64,
 ) -> Result<DVector<Complex<f64>>, DynamicsError> {
     let n = plant.a.nrows();
+    if n == 0 {
+        // A plant without states (two stacks, top locked, no tank, ideal amplifier).
+        return Ok(DVector::zeros(0));
+    }
     let i_omega = Complex::new(0.0, omega);
     let m = DMatrix::from_fn(n, n, |r, c| {
         let diagonal = if r == c {
@@ -277,6 +281,11 @@ pub fn closed_loop_stability(
     let ts = p.sample_period;
     let gain = p.amplifier.gain();
     let n = plant.a.nrows();
+    if !(plant.a.iter().chain(plant.b.iter()).all(|v| v.is_finite())) {
+        return Err(DynamicsError::Inconsistent(
+            "the linearised isolator is not finite".to_string(),
+        ));
+    }
     // Zero-order-hold discretisation by the augmented exponential.
     let mut aug = DMatrix::zeros(n + 1, n + 1);
     aug.view_mut((0, 0), (n, n)).copy_from(&(&plant.a * ts));

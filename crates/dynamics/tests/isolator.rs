@@ -301,6 +301,30 @@ fn algebraic_force_plant() -> (Isolator, f64) {
 }
 
 #[test]
+fn a_plant_without_states_runs_every_controller() {
+    let (iso, _) = algebraic_force_plant();
+    let gains = Gains::default();
+    let ex = HarmonicBase::new(0.5e-3, 5.0).expect("stroke");
+    let off = iso
+        .harmonic_response(None, ex, &HarmonicRunOptions::default())
+        .expect("off");
+    for kind in [ControllerKind::Pid, ControllerKind::Smc, ControllerKind::Fl] {
+        let c = iso.controller(kind, &gains).expect("builds").expect("on");
+        let on = iso
+            .harmonic_response(Some(c.as_dyn()), ex, &HarmonicRunOptions::default())
+            .expect("runs");
+        assert!(
+            on.transmissibility < off.transmissibility,
+            "{}",
+            kind.name()
+        );
+    }
+    let motion = RandomBase::new(5.0, 30.0, 20, 0.2e-3, 1).expect("motion");
+    iso.random_response(None, &motion, 0.5, 1.0)
+        .expect("random");
+}
+
+#[test]
 fn proportional_force_loop_has_the_eigenvalue_minus_the_loop_gain() {
     let (iso, d) = algebraic_force_plant();
     for loop_gain in [0.5, 0.9, 1.5, 3.0] {
@@ -509,4 +533,53 @@ fn sampled_loop_agrees_with_the_scipy_peer() {
         rows += 1;
     }
     assert_eq!(rows, 6);
+}
+
+#[test]
+fn every_configuration_runs_or_fails_with_a_typed_error() {
+    // A grid over the structural choices: nothing may panic, every outcome is a number or an
+    // error.
+    let gains = Gains::default();
+    for case in [Case::Acceleration, Case::Force] {
+        for stacks in [2, 3, 5] {
+            for tank in [true, false] {
+                for tau in [0.0, 0.5e-3] {
+                    let iso = Isolator::new(IsolatorParams {
+                        case,
+                        stacks,
+                        tank,
+                        amplifier: Amplifier::new(1.0, 2.5, tau).expect("amplifier"),
+                        ..Default::default()
+                    });
+                    let Ok(iso) = iso else { continue };
+                    for kind in ControllerKind::ALL {
+                        let Ok(c) = iso.controller(kind, &gains) else {
+                            continue;
+                        };
+                        let c = c.as_ref().map(|c| c.as_dyn());
+                        if let Some(c) = c {
+                            let _ = check_controller(&iso, c);
+                        }
+                        let options = HarmonicRunOptions {
+                            max_settle_time: 0.5,
+                            recorded_cycles: 1,
+                            ..Default::default()
+                        };
+                        let r = iso.harmonic_response(
+                            c,
+                            HarmonicBase::new(0.3e-3, 7.0).expect("stroke"),
+                            &options,
+                        );
+                        if let Ok(r) = r {
+                            assert!(
+                                r.transmissibility.is_finite(),
+                                "{case:?} n {stacks} tank {tank} tau {tau} {}",
+                                kind.name()
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
 }
