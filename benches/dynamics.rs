@@ -6,7 +6,7 @@
 //! scipy) on the same machine; see the dynamics README draft for the ratio.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use hevis::dynamics::controller::{ControllerKind, Gains};
+use hevis::dynamics::controller::{Amplifier, ControllerKind, Gains};
 use hevis::dynamics::excitation::HarmonicBase;
 use hevis::dynamics::hybrid_damper::{HybridDamper, HybridDamperParams};
 use hevis::dynamics::isolator::{HarmonicRunOptions, Isolator, IsolatorParams};
@@ -40,6 +40,24 @@ fn isolator_points(c: &mut Criterion) {
         b.iter(|| {
             accel
                 .harmonic_response(Some(pi.as_dyn()), black_box(resonance), &options)
+                .expect("runs")
+                .transmissibility
+        })
+    });
+    // The scipy peer's configuration: a 0.5 ms current loop.
+    let lagged = Isolator::new(IsolatorParams {
+        amplifier: Amplifier::new(1.0, 2.5, 0.5e-3).expect("amplifier"),
+        ..Default::default()
+    })
+    .expect("isolator");
+    let pi_lagged = lagged
+        .controller(ControllerKind::Pi, &gains)
+        .expect("pi")
+        .expect("on");
+    c.bench_function("isolator_point_pi_5hz_current_loop_0_5ms", |b| {
+        b.iter(|| {
+            lagged
+                .harmonic_response(Some(pi_lagged.as_dyn()), black_box(resonance), &options)
                 .expect("runs")
                 .transmissibility
         })
