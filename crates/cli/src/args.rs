@@ -20,6 +20,8 @@ pub struct Cli {
 }
 
 /// The top-level commands.
+// Parsed once per process: the size of the simulation arguments does not matter.
+#[allow(clippy::large_enum_variant)]
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Evaluate one special function (elliptic integrals).

@@ -53,6 +53,11 @@
 //! The transmissibility is the first-harmonic amplitude ratio of output to base acceleration.
 //! A random run starts at rest, discards a settling time, and gives the RMS ratio (means removed).
 //!
+//! # Accuracy
+//! Against scipy's DOP853 at rtol 1e-10 on the same sampled loop (`scripts/reference_isolator_
+//! sampled.py`): 1.5e-5 on the transmissibility; against the linearised closed form at a
+//! 0.05 mm stroke: 2e-4 (the rest at larger strokes is the nonlinearity of `F_e1`).
+//!
 //! # Domain
 //! `n` from 2 to [`MAX_STACKS`]; positive masses and sample period; the run stops with an error
 //! if a gap closes (the stacks collide, which the model does not represent) or a state stops

@@ -120,8 +120,11 @@ fn hydraulic_error(e: &HydraulicsError, given: &[(&str, f64)]) -> UsageError {
     UsageError(format!("hydraulic damper: {e}"))
 }
 
+/// The `(flag, value)` pairs a user gave.
+type GivenFlags = Vec<(&'static str, f64)>;
+
 /// The reference damper with the user's overrides; also the given `(flag, value)` pairs.
-fn twin_tube(a: &TwinTubeArgs) -> Result<(TwinTubeParams, Vec<(&'static str, f64)>), UsageError> {
+fn twin_tube(a: &TwinTubeArgs) -> Result<(TwinTubeParams, GivenFlags), UsageError> {
     let mut p = TwinTubeParams::default();
     let mut given = Vec::new();
     let mut set = |flag: &'static str, value: Option<f64>, scale: f64, target: &mut f64| {
