@@ -77,6 +77,10 @@ use hevis_hydraulics::pneumatic::PneumaticSpringParams;
 use hevis_hydraulics::twin_tube::PSI;
 use nalgebra::Complex;
 
+/// The most RK4 steps one run may take (about 30 s of computing); a run asking for more is an
+/// error rather than a hang.
+pub const MAX_STEPS: f64 = 5e7;
+
 /// Most stacks in one column.
 pub const MAX_STACKS: usize = 16;
 /// Plant states: two per moving stack, the pneumatic state, the coil current.
@@ -713,6 +717,7 @@ impl<'a> Runner<'a> {
         motion: &'a dyn BaseMotion,
         harmonic: Option<HarmonicBase>,
         initial: &[f64],
+        duration: f64,
     ) -> Result<Self, DynamicsError> {
         if let Some(c) = controller {
             iso.check_case(c)?;
@@ -736,6 +741,13 @@ impl<'a> Runner<'a> {
         if controller.is_some() && tau > 0.0 {
             let by_current = (2.0 * iso.params.sample_period / tau).ceil() as usize;
             substeps = substeps.max(by_current);
+        }
+        let steps = duration / iso.params.sample_period * substeps as f64;
+        if !(steps <= MAX_STEPS) {
+            return Err(DynamicsError::Inconsistent(format!(
+                "the run would take {steps:.3e} integrator steps ({duration} s of simulated time at {} samples/s, {substeps} steps a sample), above the budget of {MAX_STEPS:e}: lower the sample rate, the frequency or the simulated time",
+                1.0 / iso.params.sample_period
+            )));
         }
         Ok(Self {
             iso,
@@ -973,7 +985,17 @@ impl Isolator {
         } else {
             vec![0.0; self.plant_len]
         };
-        let mut runner = Runner::new(self, controller, &excitation, Some(excitation), &initial)?;
+        let budget = options.max_settle_time
+            + (options.recorded_cycles as f64 + 2.0 * MAX_BEAT_TIME / period + 2.0) * period
+            + 2.0 * MAX_BEAT_TIME;
+        let mut runner = Runner::new(
+            self,
+            controller,
+            &excitation,
+            Some(excitation),
+            &initial,
+            budget,
+        )?;
         // The sampled loop's steady state repeats after `beat` cycles when a whole number of
         // samples fits in them (66.67 samples a cycle at 15 Hz and 1 kHz: 3 cycles). Otherwise
         // it is only quasi-periodic: each cycle meets the samples at another phase, and its
@@ -1073,7 +1095,14 @@ impl Isolator {
         non_negative("random settling time", settle)?;
         positive("random duration", duration)?;
         let initial = vec![0.0; self.plant_len];
-        let mut runner = Runner::new(self, controller, excitation, None, &initial)?;
+        let mut runner = Runner::new(
+            self,
+            controller,
+            excitation,
+            None,
+            &initial,
+            settle + duration,
+        )?;
         runner.advance_to(settle)?;
         let start = runner.quadratures();
         runner.peaks = Peaks::new();
@@ -1132,7 +1161,7 @@ impl Isolator {
                 self.plant_len
             )));
         }
-        let mut runner = Runner::new(self, controller, motion, None, initial)?;
+        let mut runner = Runner::new(self, controller, motion, None, initial, duration)?;
         runner.controller_start = controller_start;
         let ts = self.params.sample_period;
         let samples = (duration / ts).floor() as u64;
