@@ -743,7 +743,7 @@ impl<'a> Runner<'a> {
             substeps = substeps.max(by_current);
         }
         let steps = duration / iso.params.sample_period * substeps as f64;
-        if !(steps <= MAX_STEPS) {
+        if steps.is_nan() || steps > MAX_STEPS {
             return Err(DynamicsError::Inconsistent(format!(
                 "the run would take {steps:.3e} integrator steps ({duration} s of simulated time at {} samples/s, {substeps} steps a sample), above the budget of {MAX_STEPS:e}: lower the sample rate, the frequency or the simulated time",
                 1.0 / iso.params.sample_period
