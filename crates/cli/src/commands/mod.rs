@@ -1,6 +1,7 @@
 //! One module per command; each maps parsed flags onto library calls and writes a table.
 
 pub mod field;
+pub mod fit;
 pub mod force;
 pub mod kernel;
 pub mod merge;

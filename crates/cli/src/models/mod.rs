@@ -1,6 +1,7 @@
 //! The models `hevis sweep` knows, each an adapter from flag units to a library model.
 
 pub mod damper;
+pub mod isolator;
 pub mod stack;
 pub mod suspension;
 
@@ -13,6 +14,7 @@ pub fn all() -> Vec<Box<dyn Model>> {
         Box::new(damper::DamperSweep::new()),
         Box::new(suspension::SuspensionModel),
         Box::new(suspension::BodeModel),
+        Box::new(isolator::IsolatorModel),
     ]
 }
 

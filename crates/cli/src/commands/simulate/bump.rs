@@ -7,8 +7,8 @@
 //! `time_s,sprung_accel_m_s2,tyre_load_ratio,power_W` (MCAP: channel `/hevis/simulate/bump`, the
 //! simulated time as log_time).
 
-use super::suspension::{design_car, positive, usage};
 use crate::args::BumpArgs;
+use crate::commands::suspension::{design_car, positive, usage};
 use crate::output::{format_float, Field, Table};
 use crate::series::write_series;
 use crate::UsageError;
