@@ -66,7 +66,7 @@ import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 
-from mpmath import mp, mpf, sqrt, pi, quad, cos, sin, nstr  # noqa: E402
+from mpmath import mp, mpf, sqrt, pi, quad, cos, nstr  # noqa: E402
 
 import mp_elliptic as me  # noqa: E402
 
