@@ -68,6 +68,12 @@ Independent checks run by this script (it stops with an AssertionError if one fa
    moderate points), and every n > 1 row against DLMF 19.6.5,
    Pi(n|m) = K(m) - Pi(m/n|m), with both terms from mpmath.
 6. Every row at 50 and at 80 digits (see above).
+8. In each hard region (kc tiny/huge/log-spread/near 1, p near 0 of either sign, near -1, near
+   -kc^2, large of either sign, cancelling c and s), the two rows with the most extreme kc and p
+   (up to 300 working digits) against a quadrature over decade-spaced breakpoints at a precision
+   that covers the cancellation between far-apart scales (for p < 0 the principal value of
+   (h - h_inf)/(1 - q t^2), see ``cel_by_wide_quadrature``), to 1e-20 of the scale; this is
+   what confirms the rows at kc = 1e-160 or p = -1e159 independently of formula (C).
 7. Forty stored cel rows with moderate kc and p, read back from the CSV, against direct
    quadrature (tanh-sinh for p > 0, the excision of check 3 for p < 0): the stored double is
    within half an ulp (plus 1e-25 of its scale for the quadrature's own error) of the
@@ -635,6 +641,111 @@ def check_csv_by_quadrature(path, count=40):
     return worst
 
 
+def geometric_breakpoints(lo, hi, step=100):
+    """lo, step lo, step^2 lo, ..., hi."""
+    out = [lo]
+    x = lo
+    while x * step < hi:
+        x *= step
+        out.append(x)
+    out.append(hi)
+    return out
+
+
+def cel_by_wide_quadrature(kc, p, c, s, norm=1):
+    """Quadrature of the t = tan(phi) form for arguments spanning hundreds of decades (check 8).
+
+    Breakpoints a factor 100 apart cover every scale of the integrand (1, 1/kc, 1/sqrt|p|).
+    For p < 0 (pole at t0 = 1/sqrt(q), q = -p) the principal value is taken of
+    (h(t) - h_ref)/(1 - q t^2), where h = (c + s t^2)/S, S = sqrt((1 + t^2)(1 + kc^2 t^2)), and
+    h_ref is the value h approaches on the side of the pole: h(0) = c when t0 lies below both
+    scales 1 and 1/kc, h(inf) = s/kc when it lies above both, and 0 otherwise. This changes
+    nothing, because PV int_0^inf dt/(1 - q t^2) = 0, and it removes the cancellation between
+    the two sides of the pole that would otherwise cost log10(t0) or log10(1/t0) digits.
+    The differences are formed without cancellation:
+    h - c = t^2 (s - c ((1 + kc^2) + kc^2 t^2)/(S + 1))/S and
+    h - s/kc = (c - (s/kc)(1 + (1 + kc^2) t^2)/(S + kc t^2))/S.
+
+    ``norm`` multiplies the integrand (and divides the result): mpmath.quad stops on an absolute
+    error estimate, so an integral of size 1e-158 must be brought to order one first.
+    """
+    kc, p, c, s = mpf(kc), mpf(p), mpf(c), mpf(s)
+    c, s = c * norm, s * norm
+
+    def big_s(t):
+        return sqrt((1 + t * t) * (1 + kc * kc * t * t))
+
+    feats = [mpf(1), 1 / kc, 1 / sqrt(abs(p))]
+    lo, hi = min(feats) / 1000, max(feats) * 1000
+    grid = geometric_breakpoints(lo, hi)
+    def with_tail(f, pts):
+        # [pts[0], pts[-1]] directly, [pts[-1], inf) as int_0^{1/pts[-1]} f(1/u)/u^2 du
+        return quad(f, pts) + quad(lambda u: f(1 / u) / (u * u), [0, 1 / pts[-1]])
+
+    if p > 0:
+        return with_tail(lambda t: (c + s * t * t) / ((1 + p * t * t) * big_s(t)), [0] + grid) / norm
+
+    r = sqrt(-p)
+    t0 = 1 / r
+    if t0 < min(1, 1 / kc):
+        def h(t):
+            sq = big_s(t)
+            return t * t * (s - c * ((1 + kc * kc) + kc * kc * t * t) / (sq + 1)) / sq
+    elif t0 > max(1, 1 / kc):
+        def h(t):
+            sq = big_s(t)
+            return (c - (s / kc) * (1 + (1 + kc * kc) * t * t) / (sq + kc * t * t)) / sq
+    else:
+        def h(t):
+            return (c + s * t * t) / big_s(t)
+
+    half = t0 / 2
+    left = [0] + [x for x in grid if x < half] + [half]
+    right = [3 * half] + [x for x in grid if x > 3 * half]
+    f = lambda t: h(t) / ((1 - r * t) * (1 + r * t))
+    w = lambda t: h(t) / (1 + r * t)
+    middle = quad(lambda u: (w(t0 - u) - w(t0 + u)) / (r * u), [0, half / 4, half / 2, half],
+                  method="gauss-legendre")
+    if len(right) == 1:
+        right.append(max(10 * right[0], hi))
+    return (quad(f, left) + middle + with_tail(f, right)) / norm
+
+
+EXTREME_REGIONS = ["kc_tiny", "kc_huge", "kc_logspread", "kc_near_1", "p_near_0_pos",
+                   "p_near_0_neg", "p_near_minus1", "p_near_minus_kc2", "p_large_neg",
+                   "p_large_pos", "cancel_cs_pneg", "cancel_cs_ppos", "generic"]
+
+
+def check_extremes_by_quadrature(path, per_region=2, max_dps=300):
+    """Check 8: in each hard region, the rows with the most extreme kc and p (within a working
+    precision of max_dps digits) recomputed by ``cel_by_wide_quadrature`` at a precision that
+    covers the cancellation between the far-apart scales; agreement required to 1e-20 of scale."""
+    with open(path) as fh:
+        rows = [r for r in csv.DictReader(fh) if r["value"] not in ("inf", "-inf") and float(r["kc"]) > 0]
+
+    def digits(r):
+        # generous: the quadrature over far-apart scales loses digits that the formula does not
+        kc, p = abs(float(r["kc"])), abs(float(r["p"]))
+        return 60 + int(abs(math.log10(kc))) + int(abs(math.log10(p)) / 4 if p > 0 else 0)
+
+    worst = mpf(0)
+    count = 0
+    for region in EXTREME_REGIONS:
+        cands = sorted((r for r in rows if r["region"] == region and digits(r) <= max_dps),
+                       key=lambda r: (-digits(r), r["kc"], r["p"]))
+        for r in cands[:per_region]:
+            kc, p, c, s = (float(r[k]) for k in ("kc", "p", "c", "s"))
+            with mp.workdps(digits(r)):
+                v, scale = me.cel_with_scale(kc, p, c, s)
+                q = cel_by_wide_quadrature(kc, p, c, s, norm=1 / mpf(r["scale"]))
+                err = abs(v - q) / scale
+                assert err < mpf(10) ** -20, (r, v, q)
+                assert me.to_double(v) == float(r["value"]), r
+                worst = max(worst, err)
+                count += 1
+    return worst, count
+
+
 def main():
     os.makedirs(DATA, exist_ok=True)
     t0 = time.time()
@@ -651,6 +762,10 @@ def main():
     print("check 1b (RF vs AGM at every kc): worst rel", nstr(check_rf_agm(kcs), 3))
     print("check 7 (40 stored rows vs quadrature, |err| in ulps of the stored double):",
           f"{check_csv_by_quadrature(os.path.join(DATA, 'elliptic_cel.csv')):.3g}")
+    t1 = time.time()
+    w8, n8 = check_extremes_by_quadrature(os.path.join(DATA, "elliptic_cel.csv"))
+    print(f"[{time.time() - t1:.0f} s] check 8 ({n8} most extreme rows of the hard regions vs wide-range"
+          f" quadrature at up to 300 digits, err/scale): {nstr(w8, 3)}")
 
     t1 = time.time()
     n_leg, rows_mp = write_legendre(os.path.join(DATA, "elliptic_legendre.csv"))
