@@ -1,22 +1,10 @@
 //! The command line as a user meets it: outputs, determinism, sharding, MCAP, and every bad input
 //! giving a one-line error that names the flag and value, exit status 2, and no file left.
 
-use assert_cmd::Command;
+mod common;
+
+use common::{hevis, stdout_of};
 use std::path::Path;
-
-fn hevis() -> Command {
-    Command::cargo_bin("hevis").expect("the hevis binary is built")
-}
-
-fn stdout_of(args: &[&str]) -> String {
-    let out = hevis().args(args).output().expect("runs");
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).expect("utf-8")
-}
 
 /// Runs `args`, expects exit status 2 with a one-line error containing `needle`.
 fn usage_error(args: &[&str], needle: &str) {

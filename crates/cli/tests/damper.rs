@@ -4,13 +4,11 @@
 //! of the prototype, determinism, and bad input giving a one-line error naming the flag, exit
 //! status 2 and no file.
 
-use assert_cmd::Command;
+mod common;
+
+use common::hevis;
 use std::collections::HashMap;
 use std::path::PathBuf;
-
-fn hevis() -> Command {
-    Command::cargo_bin("hevis").expect("the hevis binary is built")
-}
 
 /// A CSV table by column name.
 struct Table {

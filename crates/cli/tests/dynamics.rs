@@ -2,22 +2,10 @@
 //! the acceptance numbers, outputs and their formats, determinism, and every bad input giving a
 //! one-line error naming the flag, exit status 2, and no file.
 
-use assert_cmd::Command;
+mod common;
+
+use common::{hevis, stdout_of};
 use std::path::Path;
-
-fn hevis() -> Command {
-    Command::cargo_bin("hevis").expect("the hevis binary is built")
-}
-
-fn stdout_of(args: &[&str]) -> String {
-    let out = hevis().args(args).output().expect("runs");
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).expect("utf-8")
-}
 
 /// Runs `args`, expects exit status 2 with a one-line error containing every needle.
 fn usage_error(args: &[&str], needles: &[&str]) {

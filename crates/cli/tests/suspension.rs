@@ -4,23 +4,11 @@
 //! deterministic whatever the thread count; `hevis simulate bump` gives scipy's energies; every
 //! bad input is a one-line error with exit status 2 that leaves no file.
 
-use assert_cmd::Command;
+mod common;
+
+use common::{hevis, stdout_of};
 use std::collections::HashMap;
 use std::path::Path;
-
-fn hevis() -> Command {
-    Command::cargo_bin("hevis").expect("the hevis binary is built")
-}
-
-fn stdout_of(args: &[&str]) -> String {
-    let out = hevis().args(args).output().expect("runs");
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).expect("utf-8")
-}
 
 /// A CSV table as rows of column -> text.
 fn table(text: &str) -> Vec<HashMap<String, String>> {

@@ -238,22 +238,9 @@ impl AtomicFile {
     }
 
     /// Flushes, syncs and renames the file over its target.
-    pub fn commit(mut self) -> Result<()> {
-        let mut file = self
-            .file
-            .take()
-            .expect("an uncommitted AtomicFile has its file");
-        file.flush()
-            .with_context(|| format!("writing {}", self.target.display()))?;
-        let file = file
-            .into_inner()
-            .map_err(|e| anyhow::anyhow!("writing {}: {}", self.target.display(), e.error()))?;
-        file.sync_all()
-            .with_context(|| format!("syncing {}", self.target.display()))?;
-        drop(file);
-        std::fs::rename(&self.temporary, &self.target)
-            .with_context(|| format!("renaming into {}", self.target.display()))?;
-        Ok(())
+    pub fn commit(self) -> Result<()> {
+        let (file, pending) = self.into_parts();
+        pending.commit(file)
     }
 
     /// The final path.
