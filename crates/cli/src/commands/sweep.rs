@@ -381,13 +381,8 @@ fn write_shard_manifest(
     shard::write_manifest(path, &manifest)
 }
 
-/// The model's summary observer, if it has one (the stack model's best designs).
-fn observer(plan: &Plan) -> Option<models::stack::BestDesigns> {
-    (plan.model.name() == "stack").then(models::stack::BestDesigns::default)
-}
-
 fn finish_summary(
-    summary: Option<models::stack::BestDesigns>,
+    summary: Option<Box<dyn Observer>>,
     quiet: bool,
     err: &mut (dyn std::io::Write + Send),
 ) -> Result<()> {
@@ -416,13 +411,12 @@ fn write_file(
     };
     engine::check(&run)?;
     let file = AtomicFile::create(path)?;
-    let mut summary = observer(plan);
-    let obs = summary.as_mut().map(|s| s as &mut dyn Observer);
+    let mut summary = plan.model.summary();
     match format {
         Format::Csv => {
             let encoder = CsvEncoder::new(plan.layout.clone());
             let writer = CsvWriter::to_file(file, &encoder.header())?;
-            engine::execute(&run, &encoder, Box::new(writer), obs)?;
+            engine::execute(&run, &encoder, Box::new(writer), observer(&mut summary))?;
         }
         Format::Mcap => {
             let encoder = McapEncoder::new(plan.layout.clone());
@@ -434,7 +428,7 @@ fn write_file(
                 &encoder.schema(plan.model.as_ref()),
                 &info,
             )?;
-            engine::execute(&run, &encoder, Box::new(writer), obs)?;
+            engine::execute(&run, &encoder, Box::new(writer), observer(&mut summary))?;
         }
     }
     finish_summary(summary, quiet, err)
@@ -463,10 +457,14 @@ fn write_stdout(
     engine::check(&run)?;
     let encoder = CsvEncoder::new(plan.layout.clone());
     let writer = CsvWriter::to_stdout(&encoder.header())?;
-    let mut summary = observer(plan);
-    let obs = summary.as_mut().map(|s| s as &mut dyn Observer);
-    engine::execute(&run, &encoder, Box::new(writer), obs)?;
+    let mut summary = plan.model.summary();
+    engine::execute(&run, &encoder, Box::new(writer), observer(&mut summary))?;
     finish_summary(summary, quiet, err)
+}
+
+/// Reborrows a model's summary observer for one engine run.
+fn observer(summary: &mut Option<Box<dyn Observer>>) -> Option<&mut dyn Observer> {
+    summary.as_mut().map(|s| s.as_mut() as &mut dyn Observer)
 }
 
 /// The MCAP channel topic of a model's sweep.

@@ -282,6 +282,10 @@ impl Model for StackModel {
             })
     }
 
+    fn summary(&self) -> Option<Box<dyn Observer>> {
+        Some(Box::new(BestDesigns::default()))
+    }
+
     fn evaluate(&self, v: &[f64], out: &mut [f64]) -> Status {
         let (geometry, materials) = StackModel::parts(v);
         let rule = &self.rules[v[17] as usize - 1];
@@ -329,6 +333,10 @@ pub struct BestDesigns {
 }
 
 impl Observer for BestDesigns {
+    fn report(&self) -> String {
+        BestDesigns::report(self)
+    }
+
     fn observe(&mut self, index: u64, inputs: &[f64], outputs: &[f64], _status: &Status) {
         self.seen += 1;
         if !(outputs[1] >= inputs[12]) {

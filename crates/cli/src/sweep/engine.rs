@@ -21,6 +21,8 @@ pub const BLOCK_ROWS: u64 = 1024;
 pub trait Observer {
     /// One evaluated design point.
     fn observe(&mut self, index: u64, inputs: &[f64], outputs: &[f64], status: &Status);
+    /// What to print on stderr once the run is complete (unless `--quiet`).
+    fn report(&self) -> String;
 }
 
 /// What to run.

@@ -271,4 +271,9 @@ pub trait Model: Send + Sync {
     /// Evaluates one design point: `inputs` in the inputs' order and flag units (choice inputs
     /// as indices), `outputs` pre-filled with NaN.
     fn evaluate(&self, inputs: &[f64], outputs: &mut [f64]) -> Status;
+    /// A summary of the run for stderr (for example the best designs), fed every row in index
+    /// order; none by default.
+    fn summary(&self) -> Option<Box<dyn engine::Observer>> {
+        None
+    }
 }
