@@ -1,3 +1,4 @@
+//! Convergence of the thick-coil force against the Gauss-Legendre order of its radial quadrature.
 use hevis_magnetics::{force::body_force, quadrature::GaussLegendre, Body, Coil, Magnet};
 fn main() {
     let mag = Body::Magnet(Magnet {

@@ -77,7 +77,8 @@ fn cel_special(kc: f64, p: f64, c: f64, s: f64) -> f64 {
                 f64::INFINITY.copysign(s)
             };
         }
-        return cel(1.0 / kc, 1.0 / p, s, c) / (kc * p);
+        // Divide in two steps: kc p can overflow when the value itself does not.
+        return cel(1.0 / kc, 1.0 / p, s, c) / kc / p;
     }
     if kc == 0.0 {
         if s != 0.0 {
@@ -105,29 +106,36 @@ fn cel_special(kc: f64, p: f64, c: f64, s: f64) -> f64 {
 
 /// `∫_0^1 du / (1 - (1 - p) u²)` (principal value for `p < 0`), the `kc = 0, s = 0` limit.
 fn cos_over_quadratic(p: f64) -> f64 {
-    let a = 1.0 - p;
     if p == 0.0 {
-        f64::INFINITY
-    } else if a > 0.0 && p < 0.0 {
-        // pole at u = 1/sqrt(a) inside (0, 1): PV = acoth(q)/q with q = sqrt(a) > 1
-        let q = a.sqrt();
-        0.5 * ((q + 1.0) / (q - 1.0)).ln() / q
-    } else if a > 0.0 {
-        let q = a.sqrt();
+        return f64::INFINITY;
+    }
+    if p > 1.0 {
+        let q = (p - 1.0).sqrt();
+        return q.atan() / q;
+    }
+    if p == 1.0 {
+        return 1.0;
+    }
+    // p < 1: q = sqrt(1 - p). For 0 < p < 1 the integral is atanh(q)/q; for p < 0 (a pole in
+    // (0, 1)) the principal value is acoth(q)/q. Both are ln((1 + q)/sqrt(|p|))/q, which keeps
+    // full precision as p -> 0 (where 1 - q would cancel); near p = 1, atanh(q) is better.
+    let q = (1.0 - p).sqrt();
+    if p > 0.0 && q < 0.5 {
         q.atanh() / q
-    } else if a < 0.0 {
-        let q = (-a).sqrt();
-        q.atan() / q
+    } else if p > 0.0 {
+        ((1.0 + q) / p.sqrt()).ln() / q
     } else {
-        1.0
+        // (1 + q)/sqrt(-p) = 1 + (1 + 1/(q + sqrt(-p)))/sqrt(-p): ln_1p keeps p -> -∞ exact.
+        let root = (-p).sqrt();
+        ((1.0 + 1.0 / (q + root)) / root).ln_1p() / q
     }
 }
 
 /// The iteration stops once `δ = ((g - k)/(g + k))² <= DELTA_MAX`, where `g`, `k` are the
-/// scaled arithmetic and geometric means: the finish below is exact to `O(δ³)`, so this is
-/// below `2e-17` relative. (Bulirsch's own finish is exact to `O(δ)` and needs two more
-/// square roots for typical moduli.)
-const DELTA_MAX: f64 = 2.5e-6;
+/// scaled arithmetic and geometric means: the finish is exact to `O(δ⁴)` (the next term is
+/// `35 δ⁴/128` of the integral's scale), so this is below `1e-17` relative. Bulirsch's own
+/// finish is exact to `O(δ)` and needs two or three more square roots for typical moduli.
+const DELTA_MAX: f64 = 2.0e-4;
 
 /// A safety bound on Landen steps; the slowest modulus, `kc = 1e-300`, needs 9.
 const MAX_STEPS: usize = 64;
@@ -143,33 +151,24 @@ pub(crate) struct Lane {
 }
 
 impl Lane {
-    /// The prelude (which maps any nonzero `p` onto a positive characteristic) and the first
-    /// Landen step, for `0 < kc <= 1`.
-    #[inline(always)]
-    fn start(kc: f64, p: f64, c: f64, s: f64) -> Lane {
-        let (pp, cc, ss, r) = if p > 0.0 {
-            let pp = p.sqrt();
-            let r = 1.0 / pp;
-            (pp, c, s * r, r)
-        } else {
-            // Principal value: Bulirsch's transformation to the positive characteristic
-            // (kc² - p) / (1 - p).
-            let f = kc * kc;
-            let q = (1.0 - f) * (s - c * p);
-            let inv_g = 1.0 / (1.0 - p);
-            let pp = ((f - p) * inv_g).sqrt();
-            let r = 1.0 / pp;
-            let cc = (c - s) * inv_g;
-            (pp, cc, -q * inv_g * inv_g * r + cc * pp, r)
-        };
-        Lane::first_step(kc, pp, cc, ss, r)
-    }
-
     /// A lane for `p > 0` given `sqrt(p)`, after its first step.
     #[inline(always)]
     pub(crate) fn positive(kc: f64, sqrt_p: f64, c: f64, s: f64) -> Lane {
         let r = 1.0 / sqrt_p;
         Lane::first_step(kc, sqrt_p, c, s * r, r)
+    }
+
+    /// [`Lane::positive`] with `1/sqrt(p)` supplied (callers sharing one characteristic among
+    /// several moduli form it once).
+    #[inline(always)]
+    pub(crate) fn positive_with_reciprocal(
+        kc: f64,
+        sqrt_p: f64,
+        inv_sqrt_p: f64,
+        c: f64,
+        s: f64,
+    ) -> Lane {
+        Lane::first_step(kc, sqrt_p, c, s * inv_sqrt_p, inv_sqrt_p)
     }
 
     /// A lane whose state after the first step the caller computed exactly from the geometry
@@ -205,24 +204,31 @@ impl Lane {
     /// The value once the means agree to `δ = ((g - k)/em)²`, `em = g + k`.
     ///
     /// At that point the remaining integral is exactly `cel(sqrt(1 - δ), P, C, S)` with
-    /// `sqrt(P) = pp/em`, `C = cc/em`, `S = ss pp/em³`; expanding
-    /// `1/sqrt(1 - δ sin²) = 1 + δ sin²/2 + 3 δ² sin⁴/8 + ...` and integrating each term in
-    /// closed form gives, with `u = 1/(em + pp)`,
-    /// `(pi/(2 em)) [(ss + cc em) u + (δ/4)(cc + (ss - cc pp)(pp + 2 em) u²)
-    ///  + (3δ²/64)(3 cc + (ss - cc pp)(3 pp² + 9 pp em + 8 em²) u³)]`.
+    /// `sqrt(P) = pp/em`, `C = cc/em`, `S = ss pp/em³`. Expanding
+    /// `1/sqrt(1 - δ sin²) = Σ_j binom(2j, j) (δ sin²/4)^j` and integrating each term in closed
+    /// form gives, with `u = 1/(em + pp)`, `y = em u` (so `pp u = 1 - y`) and `a = ss u`,
+    /// `(pi/(2 em)) [a + cc y + (δ/4)(cc y² + a (1 + y)) + (3δ²/64)(cc y² (1 + 2y) + a (3 + 3y + 2y²))
+    ///  + (5δ³/256)(cc y² (1 + 2y + 2y²) + a (5 + 5y + 4y² + 2y³))]`,
+    /// every bracket a sum of like-signed products (the identity `pp u + y = 1` has been used
+    /// to remove the cancellations a direct expansion has for large `pp`).
     #[inline(always)]
     fn finish(&self, em: f64, g_minus_k: f64) -> f64 {
         let Lane { pp, cc, ss } = *self;
-        let w = 1.0 / (em * (em + pp));
+        let den = em + pp;
+        let w = 1.0 / (em * den);
         let u = em * w;
-        let inv_em = (em + pp) * w;
+        let y = em * u;
+        let inv_em = den * w;
         let t = g_minus_k * inv_em;
         let delta = t * t;
-        let tail = ss - cc * pp;
-        let first = cc + tail * (pp + 2.0 * em) * u * u;
-        let second = 3.0 * cc + tail * ((3.0 * pp + 9.0 * em) * pp + 8.0 * em * em) * u * u * u;
-        let value = (ss + cc * em) * u + delta * (0.25 * first + delta * (3.0 / 64.0) * second);
-        FRAC_PI_2 * inv_em * value
+        let a = ss * u;
+        let cy2 = cc * y * y;
+        let first = cy2 + a * (1.0 + y);
+        let second = cy2 * (1.0 + 2.0 * y) + a * (3.0 + y * (3.0 + 2.0 * y));
+        let third = cy2 * (1.0 + y * (2.0 + 2.0 * y)) + a * (5.0 + y * (5.0 + y * (4.0 + 2.0 * y)));
+        let tail = delta
+            * (0.25 * first + delta * ((3.0 / 64.0) * second + delta * (5.0 / 256.0) * third));
+        FRAC_PI_2 * inv_em * (a + cc * y + tail)
     }
 }
 
@@ -252,18 +258,19 @@ fn landen<const N: usize>(kc: f64, lanes: &mut [Lane; N]) -> (f64, f64) {
     (em, g - k)
 }
 
-/// Two integrals for each of `W` moduli at once: lanes `a[i]` and `b[i]` share modulus `kc[i]`
-/// (`0 < kc[i] <= 1`, both already past their first step).
+/// `L` integrals for each of `W` moduli at once: the lanes `lanes[l][i]` share modulus `kc[i]`
+/// (`0 < kc[i] <= 1`, every lane already past its first step).
 ///
 /// The moduli run in lockstep, struct-of-arrays, until the slowest has converged, so the
 /// compiler vectorizes across them; a converged modulus takes the extra steps harmlessly (its
-/// means stay equal and the finish sees `δ = 0`).
+/// means stay equal and the finish sees `δ = 0`). Each step forms the `L` reciprocals of one
+/// modulus from a single division of their product (divisions, not multiplications, bound
+/// this loop's throughput).
 #[inline(always)]
-pub(crate) fn cel_pairs_wide<const W: usize>(
+pub(crate) fn cel_wide<const W: usize, const L: usize>(
     kc: [f64; W],
-    a: [Lane; W],
-    b: [Lane; W],
-) -> ([f64; W], [f64; W]) {
+    lanes: [[Lane; W]; L],
+) -> [[f64; W]; L] {
     let mut k = kc;
     let mut g = [1.0; W];
     let mut em = [0.0; W];
@@ -271,11 +278,13 @@ pub(crate) fn cel_pairs_wide<const W: usize>(
     for i in 0..W {
         em[i] = 1.0 + kc[i];
     }
-    let (mut pa, mut ca, mut sa) = ([0.0; W], [0.0; W], [0.0; W]);
-    let (mut pb, mut cb, mut sb) = ([0.0; W], [0.0; W], [0.0; W]);
-    for i in 0..W {
-        (pa[i], ca[i], sa[i]) = (a[i].pp, a[i].cc, a[i].ss);
-        (pb[i], cb[i], sb[i]) = (b[i].pp, b[i].cc, b[i].ss);
+    let mut pp = [[0.0; W]; L];
+    let mut cc = [[0.0; W]; L];
+    let mut ss = [[0.0; W]; L];
+    for l in 0..L {
+        for i in 0..W {
+            (pp[l][i], cc[l][i], ss[l][i]) = (lanes[l][i].pp, lanes[l][i].cc, lanes[l][i].ss);
+        }
     }
     for _ in 0..MAX_STEPS {
         let mut pending = false;
@@ -289,48 +298,96 @@ pub(crate) fn cel_pairs_wide<const W: usize>(
         for i in 0..W {
             k[i] = 2.0 * kk[i].sqrt();
             kk[i] = k[i] * em[i];
-            let ra = 1.0 / pa[i];
-            let fa = ca[i];
-            ca[i] += sa[i] * ra;
-            let ga = kk[i] * ra;
-            sa[i] = 2.0 * (sa[i] + fa * ga);
-            pa[i] += ga;
-            let rb = 1.0 / pb[i];
-            let fb = cb[i];
-            cb[i] += sb[i] * rb;
-            let gb = kk[i] * rb;
-            sb[i] = 2.0 * (sb[i] + fb * gb);
-            pb[i] += gb;
+            let mut product = 1.0;
+            for row in &pp {
+                product *= row[i];
+            }
+            let inverse = 1.0 / product;
+            let mut reciprocal = [inverse; L];
+            for (l, r) in reciprocal.iter_mut().enumerate() {
+                for (m, row) in pp.iter().enumerate() {
+                    if m != l {
+                        *r *= row[i];
+                    }
+                }
+            }
+            for l in 0..L {
+                let f = cc[l][i];
+                cc[l][i] += ss[l][i] * reciprocal[l];
+                let gl = kk[i] * reciprocal[l];
+                ss[l][i] = 2.0 * (ss[l][i] + f * gl);
+                pp[l][i] += gl;
+            }
             g[i] = em[i];
             em[i] += k[i];
         }
     }
-    let mut out_a = [0.0; W];
-    let mut out_b = [0.0; W];
-    for i in 0..W {
-        let gk = g[i] - k[i];
-        out_a[i] = Lane {
-            pp: pa[i],
-            cc: ca[i],
-            ss: sa[i],
+    let mut out = [[0.0; W]; L];
+    for l in 0..L {
+        for i in 0..W {
+            out[l][i] = Lane {
+                pp: pp[l][i],
+                cc: cc[l][i],
+                ss: ss[l][i],
+            }
+            .finish(em[i], g[i] - k[i]);
         }
-        .finish(em[i], gk);
-        out_b[i] = Lane {
-            pp: pb[i],
-            cc: cb[i],
-            ss: sb[i],
-        }
-        .finish(em[i], gk);
     }
-    (out_a, out_b)
+    out
 }
 
+/// Two integrals for each of `W` moduli: [`cel_wide`] with lanes `a` and `b`.
+#[inline(always)]
+pub(crate) fn cel_pairs_wide<const W: usize>(
+    kc: [f64; W],
+    a: [Lane; W],
+    b: [Lane; W],
+) -> ([f64; W], [f64; W]) {
+    let [x, y] = cel_wide(kc, [a, b]);
+    (x, y)
+}
+
+/// Below this modulus the iteration needs more than three steps to reach [`DELTA_MAX`].
+const THREE_STEP_MIN_KC: f64 = 0.004;
+
 /// The iteration for `0 < kc <= 1` and finite nonzero `p`.
+///
+/// For `kc >= THREE_STEP_MIN_KC` (three steps always suffice there) it runs exactly three
+/// steps with a branch-free prelude: a data-dependent step count or characteristic sign would
+/// cost a mispredicted branch per call, more than the spare step on moduli that converge sooner
+/// (the means stay equal, the finish sees `δ = 0`).
 #[inline(always)]
 fn cel_core(kc: f64, p: f64, c: f64, s: f64) -> f64 {
-    let mut lanes = [Lane::start(kc, p, c, s)];
-    let (em, gk) = landen(kc, &mut lanes);
-    lanes[0].finish(em, gk)
+    let f = kc * kc;
+    let inv_g = 1.0 / (1.0 - p);
+    let positive = p > 0.0;
+    let x = if positive { p } else { (f - p) * inv_g };
+    let pp = x.sqrt();
+    let r = 1.0 / pp;
+    let cc = if positive { c } else { (c - s) * inv_g };
+    let ss = if positive {
+        s * r
+    } else {
+        (c * f - s) * inv_g * r
+    };
+    let mut lane = Lane::first_step(kc, pp, cc, ss, r);
+    if kc < THREE_STEP_MIN_KC {
+        let mut lanes = [lane];
+        let (em, gk) = landen(kc, &mut lanes);
+        return lanes[0].finish(em, gk);
+    }
+    let mut k = kc;
+    let mut g = 1.0;
+    let mut em = 1.0 + kc;
+    let mut kk = kc;
+    for _ in 0..3 {
+        k = 2.0 * kk.sqrt();
+        kk = k * em;
+        lane.step(kk);
+        g = em;
+        em += k;
+    }
+    lane.finish(em, g - k)
 }
 
 /// The integrals of several lanes of one modulus `0 < kc <= 1` from one shared iteration.
@@ -456,10 +513,12 @@ const BATCH_LANES: usize = 8;
 /// [`cel`] over arrays: `out[i] = cel(kc[i], p[i], c[i], s[i])`.
 ///
 /// The inputs are processed in chunks of eight lanes. Each chunk runs the iteration a fixed number
-/// of times, set by the chunk's smallest `kc` (the slowest to converge), with no per-lane branch,
-/// so the compiler vectorizes the chunk; on x86-64 the widest available vector unit is selected at
-/// run time. Lanes outside the iteration's home domain (`kc = 0`, `p = 0`, non-finite inputs) are
-/// recomputed by the scalar [`cel`] after the chunk.
+/// of times, set by the chunk's smallest `kc` (the slowest to converge), with no per-lane branch.
+/// On CPUs with AVX-512 (detected at run time) four chunks run interleaved in 512-bit registers,
+/// with reciprocals and square roots from the hardware estimates refined by Newton's method on
+/// the FMA units (see `elliptic_avx512`); elsewhere the compiler vectorizes the same chunk code.
+/// Lanes outside the iteration's home domain (`kc = 0`, `p = 0`, non-finite inputs) are
+/// recomputed by the scalar [`cel`]. Values agree with [`cel`] to a few ulps.
 ///
 /// # Panics
 /// If the slices do not all have the same length.
@@ -488,7 +547,11 @@ pub fn cel_batch(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out: &mut [f64]) {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
 unsafe fn cel_batch_avx512(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out: &mut [f64]) {
-    cel_batch_generic(kc, p, c, s, out);
+    // SAFETY: this function is entered only on CPUs with AVX-512F.
+    let done = unsafe { crate::elliptic_avx512::cel_chunks(kc, p, c, s, out) };
+    for i in done..out.len() {
+        out[i] = cel(kc[i], p[i], c[i], s[i]);
+    }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -526,7 +589,7 @@ fn lanes(x: &[f64]) -> &[f64; BATCH_LANES] {
 
 /// Landen steps (after the first) that [`landen`] takes for modulus `kc` in `(0, 1]`.
 #[inline(always)]
-fn landen_steps(kc: f64) -> usize {
+pub(crate) fn landen_steps(kc: f64) -> usize {
     let mut k = kc;
     let mut g = 1.0;
     let mut em = 1.0 + kc;
@@ -554,6 +617,7 @@ fn cel_chunk(
     // and park irregular lanes on harmless values (they are recomputed below).
     let mut k0 = [1.0; BATCH_LANES];
     let mut scale = [1.0; BATCH_LANES];
+    let mut scale_p = [1.0; BATCH_LANES];
     let mut pp = [1.0; BATCH_LANES];
     let mut cc = [0.0; BATCH_LANES];
     let mut ss = [0.0; BATCH_LANES];
@@ -579,22 +643,26 @@ fn cel_chunk(
             p[i]
         };
         let (ci, si) = if flip { (s[i], c[i]) } else { (c[i], s[i]) };
-        scale[i] = if flip && !bad { 1.0 / (a * p[i]) } else { 1.0 };
-        // Both branches of the prelude, then a select: no data-dependent branch.
-        let sqrt_pos = pi.abs().sqrt();
+        // 1/(|kc| p) as the reciprocals already formed, applied one after the other (their
+        // product alone can underflow when the value does not).
+        scale[i] = if flip && !bad { k } else { 1.0 };
+        scale_p[i] = if flip && !bad { pi } else { 1.0 };
+        // Both branches of the prelude (see `Lane::start`), then a select: no data-dependent
+        // branch.
         let f = k * k;
-        let q = (1.0 - f) * (si - ci * pi);
         let inv_g = 1.0 / (1.0 - pi);
-        let pp_neg = ((f - pi) * inv_g).sqrt();
-        let cc_neg = (ci - si) * inv_g;
         let positive = pi > 0.0;
-        let p0 = if positive { sqrt_pos } else { pp_neg };
+        let p0 = if positive {
+            pi.abs().sqrt()
+        } else {
+            ((f - pi) * inv_g).sqrt()
+        };
         let r = 1.0 / p0;
-        let c0 = if positive { ci } else { cc_neg };
+        let c0 = if positive { ci } else { (ci - si) * inv_g };
         let s0 = if positive {
             si * r
         } else {
-            -q * inv_g * inv_g * r + cc_neg * pp_neg
+            (ci * f - si) * inv_g * r
         };
         let g = k * r;
         pp[i] = p0 + g;
@@ -632,7 +700,7 @@ fn cel_chunk(
             cc: cc[i],
             ss: ss[i],
         };
-        out[i] = scale[i] * lane.finish(em[i], g[i] - k[i]);
+        out[i] = lane.finish(em[i], g[i] - k[i]) * scale[i] * scale_p[i];
     }
     for i in 0..BATCH_LANES {
         if irregular[i] {

@@ -56,8 +56,8 @@
 //! `(distance/size)²` ulps to cancellation far from the bodies (the dipole force falls off
 //! faster than each face term).
 
-use crate::body::{check_disjoint, Body, Radial};
-use crate::elliptic::{cel_lanes, cel_pair_positive, cel_pairs_wide, Lane};
+use crate::body::{check_disjoint, Body, Magnet, Radial};
+use crate::elliptic::{cel_lanes, cel_pair_positive, cel_pairs_wide, cel_wide, Lane};
 use crate::quadrature::GaussLegendre;
 use crate::{GeometryError, MU0};
 
@@ -113,15 +113,33 @@ pub fn coaxial_cylinders_force(
 }
 
 /// Beyond this many times the sum of two bodies' bounding radii, forces come from the
-/// multipole series of [`crate::moments`]: the signed face sum cancels to about
-/// `(distance/size)⁴` ulps there, the series converges like `(1/2)^order`.
+/// multipole series of [`crate::moments`] whenever the signed face sum would lose more than a
+/// thousand ulps to cancellation. The face sum's error is about `eps pi min(R)²` per face pair
+/// (each `W` is of that size) against a force of dipole size `~3 pi R1² R2² h1 h2 / d⁴`: a loss
+/// of `(4/3) d⁴ / (h1 h2 max(R)²)` ulps, large for thin bodies even at moderate distances. The
+/// series converges like `(1/2)^order` at this distance.
 pub const FAR_FORCE_FACTOR: f64 = 2.0;
+
+/// Beyond this many times the summed bounding radii the series is used whatever the shapes.
+pub const FAR_FORCE_ALWAYS: f64 = 4.0;
+
+/// Whether two bodies (heights, larger radius, summed bounding radii) at separation `d` are
+/// better served by the multipole series than by the face sum.
+#[inline]
+fn use_far_series(d: f64, h1: f64, h2: f64, r_max: f64, reach: f64) -> bool {
+    let d = d.abs();
+    if d <= FAR_FORCE_FACTOR * reach {
+        return false;
+    }
+    let d2 = d * d;
+    d > FAR_FORCE_ALWAYS * reach || (4.0 / 3.0) * d2 * d2 > 1000.0 * h1 * h2 * r_max * r_max
+}
 
 /// The force of [`coaxial_cylinders_force`] for unit polarizations.
 #[inline]
 fn unit_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64) -> f64 {
     let reach = r1.hypot(0.5 * h1) + r2.hypot(0.5 * h2);
-    if dz.abs() > FAR_FORCE_FACTOR * reach {
+    if use_far_series(dz, h1, h2, r1.max(r2), reach) {
         return far_cylinders_force(r1, h1, r2, h2, dz, reach);
     }
     near_cylinders_force(r1, h1, r2, h2, dz)
@@ -139,6 +157,76 @@ fn near_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64) -> f64 {
         [dz + half_diff, dz - half_diff, dz + half_sum, dz - half_sum],
     );
     -((w[0] + w[1]) - (w[2] + w[3])) / (2.0 * MU0)
+}
+
+/// [`face_pair`] and its derivative [`face_pair_derivative`] at four separations of one radius
+/// pair: the three integrals of each modulus (the two of `W` and Maxwell's `cel(kc, 1, 1, -1)`,
+/// whose first step is done from the geometry) share one iteration.
+#[inline(always)]
+fn face_pairs_with_slopes4(r1: f64, r2: f64, d: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+    if r1 == 0.0 || r2 == 0.0 {
+        return ([0.0; 4], [0.0; 4]);
+    }
+    let sum = r1 + r2;
+    let diff = r1 - r2;
+    let q = 4.0 * r1 * r2;
+    let parked = Lane::stepped(1.0, 0.0, 0.0);
+    let mut kc = [1.0; 4];
+    let mut over_d3 = [0.0; 4];
+    let mut singular = [false; 4];
+    let (mut a, mut b, mut c) = ([parked; 4], [parked; 4], [parked; 4]);
+    for i in 0..4 {
+        let d_sq = d[i] * d[i];
+        let d3_sq = sum * sum + d_sq;
+        let near = (diff * diff + d_sq).sqrt();
+        singular[i] = near == 0.0;
+        let inv_d3 = 1.0 / d3_sq.sqrt();
+        let k = if singular[i] { 1.0 } else { near * inv_d3 };
+        kc[i] = k;
+        over_d3[i] = inv_d3;
+        a[i] = Lane::positive(k, 1.0, 0.0, 1.0);
+        if diff != 0.0 {
+            b[i] = Lane::positive(k, sum * k / diff.abs(), 1.0, 0.0);
+        }
+        // cel(kc, 1, 1, -1) after its first step: cc = 0, ss = -2 (1 - kc), 1 - kc = m/(1 + kc).
+        let one_minus_kc = q * inv_d3 * inv_d3 / (1.0 + k);
+        c[i] = Lane::stepped(1.0 + k, 0.0, -2.0 * one_minus_kc);
+    }
+    let [ia, ib, ic] = cel_wide(kc, [a, b, c]);
+    let (mut w, mut slope) = ([0.0; 4], [0.0; 4]);
+    for i in 0..4 {
+        if singular[i] {
+            // Touching equal-radius faces: W = 0, W' = +∞ (W ~ d ln d).
+            slope[i] = f64::INFINITY;
+            continue;
+        }
+        w[i] = q * d[i] * over_d3[i] * (ia[i] - ib[i]);
+        slope[i] = -q * over_d3[i] * ic[i];
+    }
+    (w, slope)
+}
+
+/// The axial force (N) on magnet `upper` from magnet `lower` and its derivative (N/m) as
+/// `upper` moves up, from one shared iteration per cylinder pair.
+///
+/// `dF/dz = -(J1 J2/(2 mu0)) Σ s1 s2 W'(d)` with `W' = (2/mu0) M` (Maxwell); the magnetic
+/// spring's stiffness is its negative. Coils are not accepted (their force is linear in current
+/// and follows from [`body_force`]).
+pub fn magnet_pair_force_and_slope(lower: &Magnet, upper: &Magnet) -> (f64, f64) {
+    let dz = upper.z_center - lower.z_center;
+    let half_sum = 0.5 * (lower.height + upper.height);
+    let half_diff = 0.5 * (upper.height - lower.height);
+    let separations = [dz + half_diff, dz - half_diff, dz + half_sum, dz - half_sum];
+    let (mut force, mut slope) = (0.0, 0.0);
+    for (ra, sa) in [(lower.r_outer, 1.0), (lower.r_inner, -1.0)] {
+        for (rb, sb) in [(upper.r_outer, 1.0), (upper.r_inner, -1.0)] {
+            let (w, ws) = face_pairs_with_slopes4(ra, rb, separations);
+            force += sa * sb * ((w[0] + w[1]) - (w[2] + w[3]));
+            slope += sa * sb * ((ws[0] + ws[1]) - (ws[2] + ws[3]));
+        }
+    }
+    let factor = -lower.polarization * upper.polarization / (2.0 * MU0);
+    (factor * force, factor * slope)
 }
 
 /// [`face_pair`] at four separations of one radius pair, the four moduli iterated together.
@@ -183,10 +271,11 @@ fn face_pairs4(r1: f64, r2: f64, d: [f64; 4]) -> [f64; 4] {
 
 #[cold]
 fn far_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64, scale: f64) -> f64 {
-    use crate::moments::{cylinder_moments, far_force_from_moments};
-    let m1 = cylinder_moments(r1, 0.5 * h1, scale);
-    let m2 = cylinder_moments(r2, 0.5 * h2, scale);
-    far_force_from_moments(&m1, &m2, scale, dz)
+    use crate::moments::{cylinder_moments, far_force_from_moments, orders_for};
+    let orders = orders_for(scale / dz.abs());
+    let m1 = cylinder_moments(r1, 0.5 * h1, scale, orders);
+    let m2 = cylinder_moments(r2, 0.5 * h2, scale, orders);
+    far_force_from_moments(&m1, &m2, orders, scale, dz)
 }
 
 /// Axial force (N) on `target` from `source`, after validating both and checking that their
@@ -218,7 +307,8 @@ fn ordered_force(first: &Body, second: &Body, rule: &GaussLegendre) -> f64 {
     let (_, _, h2, z2) = second.extent();
     let dz = z2 - z1;
     let reach = crate::moments::bounding_radius(first) + crate::moments::bounding_radius(second);
-    if dz.abs() > FAR_FORCE_FACTOR * reach {
+    let r_max = first.extent().1.max(second.extent().1);
+    if use_far_series(dz, h1, h2, r_max, reach) {
         return crate::moments::far_force(first, second, dz);
     }
     let f = |r1: f64, r2: f64| near_cylinders_force(r1, h1, r2, h2, dz);
@@ -367,31 +457,153 @@ pub fn face_pair_potential(r1: f64, r2: f64, d: f64) -> f64 {
     q / (3.0 * d3) * value
 }
 
+/// `V = U1(h) - U1(0)` of [`face_pair_potential`] for four radius pairs at once (all moduli
+/// iterated together, as [`face_pairs4`] does for `W`).
+#[inline(always)]
+fn coincident_sheets4(r1: [f64; 4], r2: [f64; 4], h: f64) -> [f64; 4] {
+    let a2 = h * h;
+    let parked = Lane::stepped(1.0, 0.0, 0.0);
+    let (mut kc_h, mut kc_0) = ([1.0; 4], [1.0; 4]);
+    let (mut a_h, mut b_h, mut a_0) = ([parked; 4], [parked; 4], [parked; 4]);
+    let (mut scale_h, mut scale_0, mut use_b, mut special) =
+        ([0.0; 4], [0.0; 4], [0.0; 4], [f64::NAN; 4]);
+    for i in 0..4 {
+        let sum = r1[i] + r2[i];
+        let diff = r1[i] - r2[i];
+        let q = 4.0 * r1[i] * r2[i];
+        // d = h
+        let d3_sq = sum * sum + a2;
+        let d3 = d3_sq.sqrt();
+        let near = (diff * diff + a2).sqrt();
+        let k = near / d3;
+        kc_h[i] = k;
+        a_h[i] = Lane::stepped(
+            1.0 + k,
+            (q + 3.0 * a2) / d3_sq,
+            2.0 * (3.0 * a2 + q * near / (d3 + near)) / d3_sq,
+        );
+        if diff != 0.0 {
+            b_h[i] = Lane::positive(k, sum * k / diff.abs(), 1.0, 0.0);
+            use_b[i] = 3.0 * a2;
+        }
+        scale_h[i] = q / (3.0 * d3);
+        // d = 0: the second integral carries a factor d² = 0.
+        if diff == 0.0 {
+            special[i] = 2.0 * q * r1[i] / 3.0;
+        } else {
+            let near0 = diff.abs();
+            let k0 = near0 / sum;
+            kc_0[i] = k0;
+            a_0[i] = Lane::stepped(
+                1.0 + k0,
+                q / (sum * sum),
+                2.0 * q * near0 / (sum + near0) / (sum * sum),
+            );
+        }
+        scale_0[i] = q / (3.0 * sum);
+    }
+    let (ah, bh) = cel_pairs_wide(kc_h, a_h, b_h);
+    let (a0, _) = cel_pairs_wide(kc_0, a_0, [parked; 4]);
+    let mut out = [0.0; 4];
+    for i in 0..4 {
+        let sum = r1[i] + r2[i];
+        let d3_sq = sum * sum + a2;
+        let u_h = scale_h[i] * (d3_sq * ah[i] - use_b[i] * bh[i]);
+        let u_0 = if special[i].is_nan() {
+            scale_0[i] * sum * sum * a0[i]
+        } else {
+            special[i]
+        };
+        out[i] = u_h - u_0;
+    }
+    out
+}
+
 /// Self-inductance (H) of an air-core coil of `turns` turns spread uniformly over the section
 /// `r_inner..r_outer` by `height` (a current sheet when the radii are equal).
 ///
-/// `L = (mu0 N² / (h² w²)) ∫∫ V(ρ1, ρ2) dρ1 dρ2` over the winding's radial build `w`, with
+/// `L = (mu0 N² / (h² w²)) ∫∫ V(ρ1, ρ2) dρ1 dρ2` over the radial build `w`, with
 /// `V = U1(h) - U1(0)` the coincident-sheet function of [`face_pair_potential`] (for one sheet,
-/// `L = mu0 N² V(R, R, h) / h²`, Lorenz's formula). `V` is symmetric with a kink on the
-/// diagonal, so the square is integrated as twice the triangle `ρ2 < ρ1`, the inner integral
-/// ending on the kink, each with the Gauss-Legendre `rule`.
-pub fn coil_self_inductance(
-    r_inner: f64,
-    r_outer: f64,
-    height: f64,
-    turns: f64,
-    rule: &GaussLegendre,
-) -> f64 {
-    let v = |a: f64, b: f64| face_pair_potential(a, b, height) - face_pair_potential(a, b, 0.0);
+/// `L = mu0 N² V(R, R, h) / h²`, which is Lorenz's formula). `V` is symmetric with a
+/// `δ² ln δ` singularity on the diagonal, so the square is integrated in diagonal coordinates,
+/// `2 ∫_0^w (w - u) ∫_0^1 V(s + u, s) dτ du` with `s = r_i + (w - u) τ`, the offset graded as
+/// `u = w t³` toward the diagonal and `τ = σ^q` along it, both by Gauss-Legendre. The node counts
+/// follow the coil's shape (`n_u` from `h/w`, `n_s` and `q` from `w/r_i`), calibrated against
+/// reference values from Neumann's formula (`tests/data/inductance_reference.csv`) to 1e-10;
+/// typical coils need 36 to 72 evaluations of `V`. Accuracy: at most 2e-11 relative on the
+/// reference coils; very short coils (`h/r` below 1e-2) lose digits to the difference
+/// `U1(h) - U1(0)`, about `eps U1(0) / V`.
+pub fn coil_self_inductance(r_inner: f64, r_outer: f64, height: f64, turns: f64) -> f64 {
     let scale = MU0 * turns * turns / (height * height);
     let width = r_outer - r_inner;
     if width == 0.0 {
-        return scale * v(r_outer, r_outer);
+        let v = face_pair_potential(r_outer, r_outer, height)
+            - face_pair_potential(r_outer, r_outer, 0.0);
+        return scale * v;
     }
-    let triangle = rule.integrate(r_inner, r_outer, |rho1| {
-        rule.integrate(r_inner, rho1, |rho2| v(rho1, rho2))
-    });
-    scale * 2.0 * triangle / (width * width)
+    let n_u = if height >= width {
+        12
+    } else {
+        ((12.0 + 9.0 * (width / height).log10()).ceil() as usize).min(48)
+    };
+    let (n_s, q) = if r_inner == 0.0 || width > 4.0 * r_inner {
+        (
+            if width <= 8.0 * r_inner {
+                10
+            } else if width <= 16.0 * r_inner {
+                12
+            } else {
+                20
+            },
+            2,
+        )
+    } else {
+        let ratio = width / r_inner;
+        let n = [(0.05, 3), (0.2, 4), (0.5, 5), (1.0, 6), (2.0, 7), (4.0, 10)]
+            .iter()
+            .find(|(limit, _)| ratio <= *limit)
+            .map_or(10, |&(_, n)| n);
+        (n, 1)
+    };
+    let (rule_u, rule_s) = (
+        crate::quadrature::shared_rule(n_u),
+        crate::quadrature::shared_rule(n_s),
+    );
+    // Every node (offset u, position s, weight) is gathered and evaluated four at a time.
+    let mut total = 0.0;
+    let (mut outer, mut inner, mut weight) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+    let mut filled = 0;
+    for (t, wt) in rule_u.on_interval(0.0, 1.0) {
+        let u = width * t * t * t;
+        let du = 3.0 * width * t * t * wt;
+        let along = width - u;
+        for (sigma, ws) in rule_s.on_interval(0.0, 1.0) {
+            let (tau, wtau) = if q == 2 {
+                (sigma * sigma, 2.0 * sigma * ws)
+            } else {
+                (sigma, ws)
+            };
+            let s = r_inner + along * tau;
+            outer[filled] = s + u;
+            inner[filled] = s;
+            weight[filled] = du * along * wtau;
+            filled += 1;
+            if filled == 4 {
+                let values = coincident_sheets4(outer, inner, height);
+                total += (0..4).map(|i| weight[i] * values[i]).sum::<f64>();
+                filled = 0;
+            }
+        }
+    }
+    if filled > 0 {
+        // Pad with copies of the first node at zero weight.
+        for i in filled..4 {
+            (outer[i], inner[i], weight[i]) = (outer[0], inner[0], 0.0);
+        }
+        let values = coincident_sheets4(outer, inner, height);
+        total += (0..4).map(|i| weight[i] * values[i]).sum::<f64>();
+    }
+    scale * 2.0 * total / (width * width)
 }
 
 /// `dW/dd`, the derivative of [`face_pair`] with respect to the face separation (m).

@@ -16,9 +16,13 @@
 
 pub mod body;
 pub mod elliptic;
+#[cfg(target_arch = "x86_64")]
+mod elliptic_avx512;
 pub mod error;
 pub mod fem;
 pub mod field;
+#[cfg(target_arch = "x86_64")]
+mod field_avx512;
 pub mod force;
 pub mod moments;
 pub mod quadrature;

@@ -216,7 +216,6 @@ fn coil_force_flux_linkage_and_energy_in_air() {
         coil.r_outer,
         coil.height,
         coil.turns,
-        &rule,
     );
     let linkage = fem.flux_linkage(&s, 0);
     let energy = fem.energy(&s);

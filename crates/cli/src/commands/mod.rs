@@ -2,9 +2,13 @@
 
 pub mod fem;
 pub mod field;
+pub mod fit;
 pub mod force;
 pub mod kernel;
 pub mod merge;
+pub mod optimize;
+pub mod simulate;
+pub mod suspension;
 pub mod sweep;
 
 use crate::UsageError;

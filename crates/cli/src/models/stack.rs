@@ -559,6 +559,10 @@ impl Model for StackModel {
             })
     }
 
+    fn summary(&self) -> Option<Box<dyn Observer>> {
+        Some(Box::new(BestDesigns::default()))
+    }
+
     fn evaluate(&self, v: &[f64], out: &mut [f64]) -> Status {
         if StackModel::is_fem(v) {
             return self.evaluate_fem(v, out);
@@ -610,6 +614,10 @@ pub struct BestDesigns {
 }
 
 impl Observer for BestDesigns {
+    fn report(&self) -> String {
+        BestDesigns::report(self)
+    }
+
     fn observe(&mut self, index: u64, inputs: &[f64], outputs: &[f64], _status: &Status) {
         self.seen += 1;
         if !(outputs[1] >= inputs[12]) {

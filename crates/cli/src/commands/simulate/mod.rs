@@ -1,0 +1,11 @@
+//! `hevis simulate ...`: time-domain runs of one device, a one-row summary on stdout and, with
+//! `-o`, the time series (CSV, or MCAP with the simulated time as `log_time`).
+//!
+//! - [`bump`]: the hybrid quarter car over a haversine bump;
+//! - [`devices`]: the hydraulic damper, the assembled hybrid damper and the active isolator.
+
+pub mod bump;
+pub mod devices;
+
+pub use bump::bump_command;
+pub use devices::{hybrid_damper, hydraulic, isolator, IsolatorArgs};
