@@ -89,7 +89,12 @@ fn sweep(c: &mut Criterion) {
     let cache = TopologyCache::new();
     // 100 points: f/e from 0 to 0.3 (linear and saturating) times ten gaps
     let points: Vec<(f64, f64)> = (0..100)
-        .map(|k| (0.3 * (k % 10) as f64 / 9.0, 0.002 + 0.0008 * (k / 10) as f64))
+        .map(|k| {
+            (
+                0.3 * (k % 10) as f64 / 9.0,
+                0.002 + 0.0008 * (k / 10) as f64,
+            )
+        })
         .collect();
     let mut group = c.benchmark_group("fem_sweep_100");
     group.sample_size(10);

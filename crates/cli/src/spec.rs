@@ -256,10 +256,12 @@ pub fn read_bh_table(flag: &str, path: &Path) -> Result<BhCurve, UsageError> {
                 h.push(*x);
                 b.push(*y);
             }
-            _ => return Err(UsageError(format!(
+            _ => {
+                return Err(UsageError(format!(
                 "{flag}: bh={shown}: line {}: expected two numbers H (A/m) and B (T), got '{line}'",
                 k + 1
-            ))),
+            )))
+            }
         }
     }
     BhCurve::from_table(&h, &b).map_err(|e| UsageError(format!("{flag}: bh={shown}: {e}")))

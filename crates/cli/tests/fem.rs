@@ -1,4 +1,4 @@
-//! `--model fem` on the command line: `hevis force`, `hevis field` and `hevis sweep stack`
+//! `--model fem` on the command line: `hevis force`, `hevis field`, `hevis sweep stack` and `hevis sweep damper`
 //! against the analytic commands, determinism, and one-line errors with exit status 2.
 
 use assert_cmd::Command;
@@ -332,4 +332,126 @@ fn sweep_stack_refuses_fem_inputs_with_the_analytic_model_and_bad_fem_geometry()
         args.extend_from_slice(extra);
         usage_error(&args, needle);
     }
+}
+
+const FEM_DAMPER: &[&str] = &[
+    "sweep",
+    "damper",
+    "--model",
+    "fem",
+    "--iron",
+    "atan",
+    "--error-estimate",
+    "off",
+    "-q",
+];
+
+fn rows(csv: &str, name: &str) -> Vec<String> {
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().expect("header").split(',').collect();
+    let k = header
+        .iter()
+        .position(|h| *h == name)
+        .unwrap_or_else(|| panic!("no column {name} in {header:?}"));
+    lines
+        .map(|l| l.split(',').nth(k).expect("field").to_string())
+        .collect()
+}
+
+#[test]
+fn sweep_damper_fem_feeds_the_field_solution_s_constants_to_the_closed_form() {
+    let mut args = FEM_DAMPER.to_vec();
+    args.extend_from_slice(&["--tau-m-over-tau-i", "list:1,3"]);
+    let out = stdout_of(&args);
+    let status = rows(&out, "status");
+    assert!(status.iter().all(|s| s == "ok"), "{status:?}");
+    // the lumped circuit's own columns are empty, not borrowed
+    for name in ["bm_T", "kv_V_s_per_m", "damping_short_thesis_N_s_per_m"] {
+        assert!(rows(&out, name).iter().all(|v| v.is_empty()), "{name}");
+    }
+    let number = |name: &str| -> Vec<f64> {
+        rows(&out, name)
+            .iter()
+            .map(|v| v.parse().unwrap_or_else(|_| panic!("{name}: {v}")))
+            .collect()
+    };
+    // shorted standard connection, every coil on its own short: c = sum K_k^2 / |R + j w L|
+    // (thesis eq 2.41 coil by coil, with the coil's reactance at 10 Hz)
+    let (damping, k2, resistance, inductance) = (
+        number("damping_short_N_s_per_m"),
+        number("k_squared_sum_N2_per_A2"),
+        number("coil_resistance_ohm"),
+        number("coil_inductance_H"),
+    );
+    for i in 0..2 {
+        let reactance = 2.0 * std::f64::consts::PI * 10.0 * inductance[i];
+        let expected = k2[i] / resistance[i].hypot(reactance);
+        assert!(
+            (damping[i] - expected).abs() < 1e-9 * expected,
+            "{damping:?} vs {expected}"
+        );
+    }
+    // the thesis's finding (section 2.4): with the field solved, longer magnets damp more
+    assert!(damping[1] > 1.1 * damping[0], "{damping:?}");
+    // the saturating tube (J_s = 2.1 T) is saturated, and Newton needed few steps
+    assert!(number("tube_flux_density_T").iter().all(|&b| b > 2.0));
+    assert!(number("newton_iterations")
+        .iter()
+        .all(|&n| (1.0..=12.0).contains(&n)));
+    // the analytic models leave the finite-element columns empty
+    let lumped = stdout_of(&["sweep", "damper", "-q"]);
+    for name in [
+        "cogging_N",
+        "cogging_err_N",
+        "k_squared_sum_N2_per_A2",
+        "newton_iterations",
+    ] {
+        assert_eq!(column(&lumped, name), "", "{name}");
+    }
+}
+
+#[test]
+fn sweep_damper_fem_is_deterministic_and_reports_failures_per_point() {
+    let mut args = FEM_DAMPER.to_vec();
+    args.extend_from_slice(&["--amp-mm", "list:1,2"]);
+    let mut one = args.clone();
+    one.extend_from_slice(&["--threads", "1"]);
+    let mut two = args.clone();
+    two.extend_from_slice(&["--threads", "2"]);
+    assert_eq!(stdout_of(&one), stdout_of(&two));
+
+    let mut args = FEM_DAMPER.to_vec();
+    args.extend_from_slice(&[
+        "--newton-max",
+        "1",
+        "--columns",
+        "force_max_N,cogging_N,status",
+    ]);
+    let out = stdout_of(&args);
+    let row = out.lines().nth(1).expect("row");
+    assert!(row.starts_with(",,"), "no numbers: {row}");
+    assert!(row.contains("did not converge"), "{row}");
+}
+
+#[test]
+fn sweep_damper_refuses_fem_inputs_without_fem_and_bad_geometry() {
+    usage_error(
+        &["sweep", "damper", "--tube-overhang-mm", "5"],
+        "--tube-overhang-mm 5: only the finite-element model reads it",
+    );
+    usage_error(
+        &["sweep", "damper", "--model", "fem", "--rw-mm", "21"],
+        "--rw-mm 21",
+    );
+    usage_error(
+        &[
+            "sweep",
+            "damper",
+            "--model",
+            "fem",
+            "--tube-overhang-mm",
+            "nan",
+        ],
+        "--tube-overhang-mm",
+    );
 }

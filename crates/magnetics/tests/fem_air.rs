@@ -287,8 +287,8 @@ fn nearby_designs_share_one_topology() {
             magnet("lower", -0.5 * (H + gap), J),
             magnet("upper", 0.5 * (H + gap), -J),
         ]);
-        let fem = FemModel::new(&problem, &options, 1, SolverOptions::default(), &cache)
-            .expect("valid");
+        let fem =
+            FemModel::new(&problem, &options, 1, SolverOptions::default(), &cache).expect("valid");
         cells.push(fem.mesh().cells());
     }
     assert!(cells.windows(2).all(|w| w[0] == w[1]), "{cells:?}");

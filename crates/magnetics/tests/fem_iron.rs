@@ -25,7 +25,10 @@ fn peer() -> HashMap<(String, String), f64> {
             fields.next().expect("quantity"),
             fields.next().expect("value"),
         );
-        out.insert((case.to_string(), quantity.to_string()), value.parse().expect("number"));
+        out.insert(
+            (case.to_string(), quantity.to_string()),
+            value.parse().expect("number"),
+        );
     }
     out
 }
@@ -58,7 +61,13 @@ fn plate_problem(curve: BhCurve) -> Problem {
     ])
 }
 
-const POINTS: [(f64, f64); 5] = [(4.0, 0.5), (12.0, -0.5), (18.0, -0.5), (6.0, 6.0), (15.0, 4.0)];
+const POINTS: [(f64, f64); 5] = [
+    (4.0, 0.5),
+    (12.0, -0.5),
+    (18.0, -0.5),
+    (6.0, 6.0),
+    (15.0, 4.0),
+];
 
 fn check_case(case: &str, curve: BhCurve) {
     let reference = peer();
@@ -71,7 +80,11 @@ fn check_case(case: &str, curve: BhCurve) {
     let cache = TopologyCache::new();
     let mut study = Study::new(&problem, &StudyOptions::default(), &cache).expect("valid");
     let solved = study.solve_nominal().expect("converges");
-    assert!(solved.iterations() <= 12, "{case}: Newton took {}", solved.iterations());
+    assert!(
+        solved.iterations() <= 12,
+        "{case}: Newton took {}",
+        solved.iterations()
+    );
     let force = study
         .measure(&solved, |m, s| m.force_eggshell(s, &[0]))
         .expect("force");
@@ -92,7 +105,10 @@ fn check_case(case: &str, curve: BhCurve) {
         let (br, bz) = (get(&key("br")), get(&key("bz")));
         let scale = br.hypot(bz).max(0.1);
         let error = (b[0] - br).hypot(b[1] - bz) / scale;
-        assert!(error < 2e-3, "{case} B at ({r}, {z}) mm: {b:?} vs ({br}, {bz}) ({error:.1e})");
+        assert!(
+            error < 2e-3,
+            "{case} B at ({r}, {z}) mm: {b:?} vs ({br}, {bz}) ({error:.1e})"
+        );
     }
     let b_plate = fine.field_recovered(&solved.fine, 0.012, -0.0005);
     assert!(b_plate[0].hypot(b_plate[1]) > 2.0, "saturated: {b_plate:?}");
@@ -100,10 +116,7 @@ fn check_case(case: &str, curve: BhCurve) {
 
 #[test]
 fn magnet_above_a_saturating_plate_matches_scikit_fem_atan_law() {
-    check_case(
-        "atan",
-        BhCurve::atan(1000.0, 2.0).expect("law"),
-    );
+    check_case("atan", BhCurve::atan(1000.0, 2.0).expect("law"));
 }
 
 #[test]
@@ -116,9 +129,22 @@ fn tabulated_spline_matches_scipy() {
     // scipy's PCHIP slopes inside, the documented end clamps, a cubic Hermite spline
     let curve = table_curve();
     for line in data("fem_bh_pchip.csv").lines().skip(1) {
-        let v: Vec<f64> = line.split(',').map(|f| f.parse().expect("number")).collect();
+        let v: Vec<f64> = line
+            .split(',')
+            .map(|f| f.parse().expect("number"))
+            .collect();
         let (h, dh) = curve.h_of_b(v[0]);
-        assert!((h - v[1]).abs() <= 1e-9 * v[1].abs().max(1.0), "H({}) = {h} vs {}", v[0], v[1]);
-        assert!((dh - v[2]).abs() <= 1e-9 * v[2].abs().max(1.0), "H'({}) = {dh} vs {}", v[0], v[2]);
+        assert!(
+            (h - v[1]).abs() <= 1e-9 * v[1].abs().max(1.0),
+            "H({}) = {h} vs {}",
+            v[0],
+            v[1]
+        );
+        assert!(
+            (dh - v[2]).abs() <= 1e-9 * v[2].abs().max(1.0),
+            "H'({}) = {dh} vs {}",
+            v[0],
+            v[2]
+        );
     }
 }

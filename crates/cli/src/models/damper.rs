@@ -6,8 +6,14 @@
 //! figure 3.8 (10 Hz, 3.82 mm, coils shorted, standard connection). `--model lumped` (the
 //! default) is the lumped magnetic circuit with the small-stroke closed form of the
 //! coil-by-coil machine and never runs the time-domain code; `--model dynamic` integrates every
-//! channel over a settled cycle of the sinusoidal stroke. The library documents each model's
-//! equations, domain and accuracy.
+//! channel over a settled cycle of the sinusoidal stroke. `--model fem` solves the field by
+//! axisymmetric finite elements ([`hevis_magnetics::fem::tubular`]: saturating poles and tube,
+//! the field outside the tube) with the armature at its mean position, and feeds every coil's
+//! force constant `d lambda_k / dx` to the same small-stroke closed form; about a second a
+//! point. Its columns the lumped circuit alone defines (`bm_T`, `flux_per_pitch_Wb_per_m`,
+//! `kv_V_s_per_m`, `damping_short_thesis_N_s_per_m`) are empty, and it adds the cogging force,
+//! its mesh-refinement error, `sum_k K_k^2` and the Newton steps. The library documents each
+//! model's equations, domain and accuracy.
 //!
 //! Cross-input rules (radii in the order `r_s < r_w < r_a < r_c < r_p`, a saturating iron's
 //! permeability above 1, whole quarter-cycles of time steps) are usage errors. A winding that
@@ -17,7 +23,10 @@
 
 use std::cell::RefCell;
 
+use super::fem;
 use crate::sweep::{Domain, Input, InputKind, Model, Output, Status};
+use hevis_magnetics::fem::tubular::{TubularFem, TubularFemOptions};
+use hevis_magnetics::fem::{FemError, TopologyCache};
 use hevis_magnetics::tubular::{
     evaluate_with, AtanBh, Connection, DamperError, DynamicOptions, Evaluation, Excitation,
     FluxProfile, InductanceModel, IronModel, MagnetMaterial, Model as DamperModel, TubularDamper,
@@ -41,7 +50,7 @@ const AT_LEAST_ONE: Domain = Domain::closed(1.0, f64::MAX);
 /// Connection names, in the order of their indices.
 pub const CONNECTIONS: &[&str] = &["standard", "star", "delta"];
 /// Model names, in the order of their indices.
-pub const MODELS: &[&str] = &["lumped", "dynamic"];
+pub const MODELS: &[&str] = &["lumped", "dynamic", "fem"];
 /// Inductance estimates, in the order of their indices.
 pub const INDUCTANCES: &[&str] = &["solenoid", "wheeler", "alpha"];
 /// Iron laws, in the order of their indices.
@@ -81,6 +90,22 @@ mod at {
     pub const OFFSET: usize = 29;
     pub const STEPS: usize = 30;
     pub const CYCLES: usize = 31;
+    pub const DENSITY: usize = 32;
+    pub const ORDER: usize = 33;
+    pub const ESTIMATE: usize = 34;
+    pub const NEWTON_MAX: usize = 35;
+    pub const OVERHANG: usize = 36;
+}
+
+/// Index of the model choice `fem` in [`MODELS`].
+const FEM: f64 = 2.0;
+
+/// The output columns the finite-element model adds after [`Evaluation::COLUMNS`].
+mod fem_out {
+    pub const COGGING: usize = 18;
+    pub const COGGING_ERR: usize = 19;
+    pub const K_SQUARED: usize = 20;
+    pub const NEWTON: usize = 21;
 }
 
 /// The inputs, in column order: the design ratios and operating point first (the issue's
@@ -136,7 +161,7 @@ pub const INPUTS: &[Input] = &[
     },
     Input {
         name: "model",
-        help: "lumped (circuit and small-stroke closed form, no time stepping) or dynamic (coil-by-coil time domain)",
+        help: "lumped (circuit and small-stroke closed form, no time stepping), dynamic (coil-by-coil time domain) or fem (finite-element force constants in the small-stroke closed form, about 1 s a point)",
         default: "lumped",
         kind: InputKind::Choice(MODELS),
     },
@@ -278,9 +303,19 @@ pub const INPUTS: &[Input] = &[
         default: "1",
         kind: InputKind::Number(Domain::closed(1.0, 1000.0).integers()),
     },
+    fem::MESH_DENSITY,
+    fem::ORDER,
+    fem::ERROR_ESTIMATE,
+    fem::NEWTON_MAX,
+    Input {
+        name: "tube_overhang_mm",
+        help: "conductor tube beyond the coils at each end (fem; mm, at scale 1)",
+        default: "25.4",
+        kind: InputKind::Number(Domain::NON_NEGATIVE),
+    },
 ];
 
-/// The outputs, in column order: [`Evaluation::COLUMNS`].
+/// The outputs, in column order: [`Evaluation::COLUMNS`], then the finite-element model's.
 pub const OUTPUTS: &[Output] = &[
     Output {
         name: "bm_T",
@@ -354,6 +389,22 @@ pub const OUTPUTS: &[Output] = &[
         name: "damping_short_thesis_N_s_per_m",
         help: "the thesis's machine damping: eq 2.41 times the magnet-pole pairs (overstates about threefold)",
     },
+    Output {
+        name: "cogging_N",
+        help: "detent force on the armature at zero current (fem)",
+    },
+    Output {
+        name: "cogging_err_N",
+        help: "mesh-refinement estimate of cogging_N's error (fem, with --error-estimate on)",
+    },
+    Output {
+        name: "k_squared_sum_N2_per_A2",
+        help: "sum over the coils of K_k^2, K_k = d lambda_k / dx: short-circuit damping times the coil resistance (fem)",
+    },
+    Output {
+        name: "newton_iterations",
+        help: "Newton steps of the field solution (fem; 1 for linear iron)",
+    },
 ];
 
 thread_local! {
@@ -362,14 +413,99 @@ thread_local! {
     static WORKSPACE: RefCell<Workspace> = RefCell::new(Workspace::default());
 }
 
-/// The damper model (stateless: every design point is built from its inputs).
+/// The damper model: every design point is built from its inputs; the finite-element mesh
+/// topologies are shared between points (they change no number, only the time).
 #[derive(Debug, Default)]
-pub struct DamperSweep;
+pub struct DamperSweep {
+    topologies: TopologyCache,
+}
 
 impl DamperSweep {
     /// The model.
     pub fn new() -> DamperSweep {
-        DamperSweep
+        DamperSweep::default()
+    }
+
+    /// The finite-element options of one input row.
+    fn fem_options(v: &[f64]) -> TubularFemOptions {
+        TubularFemOptions {
+            tube_overhang: v[at::OVERHANG] * MM,
+            study: fem::study_options(
+                v[at::DENSITY],
+                v[at::ORDER],
+                v[at::ESTIMATE],
+                v[at::NEWTON_MAX],
+            ),
+            ..TubularFemOptions::default()
+        }
+    }
+
+    /// The field model of `design` and the armature's mean position (m, scaled).
+    fn fem_model(
+        &self,
+        design: &TubularDamper,
+        v: &[f64],
+    ) -> Result<(TubularFem<'_>, f64), FemError> {
+        let model = TubularFem::new(design, DamperSweep::fem_options(v), &self.topologies)?;
+        Ok((model, design.armature_offset * design.scale))
+    }
+
+    /// `--model fem`: the small-stroke closed form with the field solution's force constants.
+    fn evaluate_fem(&self, v: &[f64], out: &mut [f64]) -> Status {
+        let (design, excitation, _) = DamperSweep::parts(v);
+        if let Err(e) = excitation.validate() {
+            return Status::Failed(e.to_string());
+        }
+        let machine = match design.build() {
+            Ok(machine) => machine,
+            Err(e) => return Status::Failed(e.to_string()),
+        };
+        let point = match self
+            .fem_model(&design, v)
+            .and_then(|(model, x)| model.at(x))
+        {
+            Ok(point) => point,
+            Err(e) => return Status::Failed(e.to_string()),
+        };
+        let (performance, damping_short) = machine.small_stroke_with_gradients(
+            &point.gradient,
+            excitation.connection,
+            excitation.load_resistance,
+            excitation.omega(),
+            excitation.amplitude,
+        );
+        let values = [
+            (3, machine.winding.turns),
+            (4, machine.coil_resistance),
+            (5, machine.coil_inductance),
+            (6, damping_short),
+            (7, performance.force_max),
+            (8, performance.damping_peak),
+            (9, performance.power_load_mean),
+            (10, performance.damping_energy),
+            (11, performance.power_load_rms),
+            (12, performance.power_copper_mean),
+            (13, performance.efficiency),
+            (14, machine.coil_inductance / machine.coil_resistance),
+            (15, point.tube_flux_density_max),
+            (16, point.pole_flux_density_max),
+            (fem_out::COGGING, point.cogging.value),
+            (
+                fem_out::K_SQUARED,
+                point.gradient.iter().map(|k| k * k).sum(),
+            ),
+            (fem_out::NEWTON, point.newton_iterations as f64),
+        ];
+        for (column, value) in values {
+            if !value.is_finite() {
+                return Status::Failed(format!("{} = {value} is not finite", OUTPUTS[column].name));
+            }
+            out[column] = value;
+        }
+        if v[at::ESTIMATE] == 0.0 {
+            out[fem_out::COGGING_ERR] = point.cogging.error;
+        }
+        Status::Ok
     }
 
     /// The library's design, excitation and model for one input row (flag units to SI).
@@ -379,7 +515,8 @@ impl DamperSweep {
             1 => Connection::Star,
             _ => Connection::Delta,
         };
-        let model = if v[at::MODEL] as usize == 0 {
+        // `fem` uses the lumped circuit's small-stroke closed form with its own constants
+        let model = if v[at::MODEL] as usize != 1 {
             DamperModel::Lumped
         } else {
             DamperModel::Dynamic(DynamicOptions {
@@ -492,6 +629,26 @@ impl Model for DamperSweep {
                 v[at::MU_IRON]
             ));
         }
+        if v[at::MODEL] == FEM {
+            let (design, _, _) = DamperSweep::parts(v);
+            return self
+                .fem_model(&design, v)
+                .and_then(|(model, x)| model.check(x))
+                .map_err(|e| {
+                    format!(
+                        "tau_m_over_tau_i={} tau_mm={} scale={}: {e}",
+                        v[at::RATIO],
+                        v[at::TAU],
+                        v[at::SCALE]
+                    )
+                });
+        }
+        if v[at::OVERHANG] != 25.4 {
+            return Err(format!(
+                "--tube-overhang-mm {}: only the finite-element model reads it; add --model fem",
+                v[at::OVERHANG]
+            ));
+        }
         let steps = v[at::STEPS];
         if steps % 4.0 != 0.0 {
             return Err(format!(
@@ -502,6 +659,9 @@ impl Model for DamperSweep {
     }
 
     fn evaluate(&self, v: &[f64], out: &mut [f64]) -> Status {
+        if v[at::MODEL] == FEM {
+            return self.evaluate_fem(v, out);
+        }
         let (design, excitation, model) = DamperSweep::parts(v);
         let result = match model {
             // The lumped model never touches the workspace.
@@ -567,7 +727,8 @@ mod tests {
     #[test]
     fn columns_are_the_library_s() {
         let names: Vec<&str> = OUTPUTS.iter().map(|o| o.name).collect();
-        assert_eq!(names, Evaluation::COLUMNS);
+        assert_eq!(names[..Evaluation::COLUMNS.len()], Evaluation::COLUMNS);
+        assert_eq!(names.len(), fem_out::NEWTON + 1);
         for (i, input) in INPUTS.iter().enumerate() {
             assert!(
                 !names.contains(&input.name),

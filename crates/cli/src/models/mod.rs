@@ -1,6 +1,7 @@
 //! The models `hevis sweep` knows, each an adapter from flag units to a library model.
 
 pub mod damper;
+pub mod fem;
 pub mod isolator;
 pub mod stack;
 pub mod suspension;

@@ -8,13 +8,11 @@
 //! point, plus each force's mesh-refinement error estimate. Inputs that only the finite-element
 //! model reads are refused with the analytic model unless they are at their neutral value.
 
+use super::fem;
 use crate::sweep::engine::Observer;
 use crate::sweep::{Domain, Input, InputKind, Model, Output, Status};
 use hevis_magnetics::fem::stack::{StackFem, StackFemReport, StackIron};
-use hevis_magnetics::fem::{
-    BhCurve, ElementOrder, FemError, IronLaw, MeshOptions, SolverOptions, StudyOptions,
-    TopologyCache,
-};
+use hevis_magnetics::fem::{BhCurve, FemError, IronLaw, StudyOptions, TopologyCache};
 use hevis_magnetics::quadrature::{GaussLegendre, MAX_ORDER};
 use hevis_magnetics::stack::{StackGeometry, StackMaterials, StackPair};
 use std::sync::Arc;
@@ -187,30 +185,10 @@ pub const INPUTS: &[Input] = &[
         default: "0",
         kind: InputKind::Number(Domain::NON_NEGATIVE),
     },
-    Input {
-        name: "mesh_density",
-        help: "finite-element mesh density, cells per direction relative to the default (fem)",
-        default: "1",
-        kind: InputKind::Number(Domain::closed(0.25, 8.0)),
-    },
-    Input {
-        name: "fem_order",
-        help: "finite-element order (fem): p2 (second-order triangles) or p1 (first order, fast)",
-        default: "p2",
-        kind: InputKind::Choice(&["p2", "p1"]),
-    },
-    Input {
-        name: "error_estimate",
-        help: "solve the coarse mesh too for the *_err_N columns (fem; about +30% time)",
-        default: "on",
-        kind: InputKind::Choice(&["on", "off"]),
-    },
-    Input {
-        name: "newton_max",
-        help: "largest number of Newton steps of a field solution (fem); a point that needs more is reported failed",
-        default: "40",
-        kind: InputKind::Number(Domain::closed(1.0, 200.0).integers()),
-    },
+    fem::MESH_DENSITY,
+    fem::ORDER,
+    fem::ERROR_ESTIMATE,
+    fem::NEWTON_MAX,
     Input {
         name: "fem_equilibrium",
         help: "search the equilibrium gap by finite elements (fem; one field solution per step, about +5 s)",
@@ -381,22 +359,12 @@ impl StackModel {
             back_iron: v[at::BACK_IRON] * MM,
             yoke: v[at::YOKE] * MM,
         };
-        let options = StudyOptions {
-            mesh: MeshOptions {
-                density: v[at::DENSITY],
-                order: if v[at::ORDER] == 1.0 {
-                    ElementOrder::Linear
-                } else {
-                    ElementOrder::Quadratic
-                },
-                ..MeshOptions::default()
-            },
-            estimate: v[at::ESTIMATE] == 0.0,
-            solver: SolverOptions {
-                max_iterations: v[at::NEWTON_MAX] as usize,
-                ..SolverOptions::default()
-            },
-        };
+        let options = fem::study_options(
+            v[at::DENSITY],
+            v[at::ORDER],
+            v[at::ESTIMATE],
+            v[at::NEWTON_MAX],
+        );
         Ok((stack_iron, options))
     }
 

@@ -260,6 +260,18 @@ impl<'c> TubularFem<'c> {
         (Problem::new(regions), parts)
     }
 
+    /// Checks that the geometry with the armature at `x` (m) can be meshed, without solving:
+    /// the errors [`TubularFem::at`] would give for the geometry, before a sweep starts.
+    pub fn check(&self, x: f64) -> Result<(), FemError> {
+        if !x.is_finite() {
+            return Err(FemError::Geometry(format!(
+                "armature position {x} m is not finite"
+            )));
+        }
+        let (problem, _) = self.problem(x);
+        super::mesh::check(&problem, &self.study.mesh)
+    }
+
     /// Solves the field with the armature at `x` (m) and zero coil current.
     pub fn at(&self, x: f64) -> Result<TubularPoint, FemError> {
         if !x.is_finite() {
