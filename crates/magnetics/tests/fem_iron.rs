@@ -19,18 +19,30 @@ fn data(name: &str) -> String {
 fn peer() -> HashMap<(String, String), f64> {
     let mut out = HashMap::new();
     for line in data("fem_plate_peer.csv").lines().skip(1) {
-        let mut fields = line.split(',');
-        let (case, quantity, value) = (
-            fields.next().expect("case"),
-            fields.next().expect("quantity"),
-            fields.next().expect("value"),
-        );
+        let fields = csv_fields(line);
+        let [case, quantity, value] = &fields[..] else {
+            panic!("three fields in {line}");
+        };
         out.insert(
-            (case.to_string(), quantity.to_string()),
+            (case.clone(), quantity.clone()),
             value.parse().expect("number"),
         );
     }
     out
+}
+
+/// The fields of one CSV line as Python's `csv` writes them (quoted when they hold a comma).
+fn csv_fields(line: &str) -> Vec<String> {
+    let (mut fields, mut field, mut quoted) = (Vec::new(), String::new(), false);
+    for ch in line.chars() {
+        match ch {
+            '"' => quoted = !quoted,
+            ',' if !quoted => fields.push(std::mem::take(&mut field)),
+            _ => field.push(ch),
+        }
+    }
+    fields.push(field);
+    fields
 }
 
 fn table_curve() -> BhCurve {
