@@ -478,7 +478,10 @@ fn bad_input_names_the_flag_and_leaves_no_file() {
             &["--connection", "triangle"],
             "expected one of standard, star, delta",
         ),
-        (&["--model", "fem"], "expected one of lumped, dynamic"),
+        (
+            &["--model", "comsol"],
+            "expected one of lumped, dynamic, fem",
+        ),
         (
             &["--iron", "atan", "--mu-iron", "1"],
             "--mu-iron 1: --iron atan needs an initial permeability above 1",

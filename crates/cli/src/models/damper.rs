@@ -658,6 +658,17 @@ impl Model for DamperSweep {
         Ok(())
     }
 
+    fn block_rows(&self, v: &[f64]) -> u64 {
+        if v[at::MODEL] == FEM {
+            1
+        } else if v[at::MODEL] == 1.0 {
+            // a dynamic point is about a millisecond
+            16
+        } else {
+            crate::sweep::engine::BLOCK_ROWS
+        }
+    }
+
     fn evaluate(&self, v: &[f64], out: &mut [f64]) -> Status {
         if v[at::MODEL] == FEM {
             return self.evaluate_fem(v, out);

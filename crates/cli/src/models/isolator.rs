@@ -469,6 +469,11 @@ impl Model for IsolatorModel {
         check_point(v).map(|_| ())
     }
 
+    /// A point is a time-domain simulation of about a millisecond.
+    fn block_rows(&self, _: &[f64]) -> u64 {
+        16
+    }
+
     fn evaluate(&self, v: &[f64], out: &mut [f64]) -> Status {
         match evaluate(v, out) {
             Ok(status) => status,

@@ -531,6 +531,14 @@ impl Model for StackModel {
         Some(Box::new(BestDesigns::default()))
     }
 
+    fn block_rows(&self, v: &[f64]) -> u64 {
+        if StackModel::is_fem(v) {
+            1
+        } else {
+            crate::sweep::engine::BLOCK_ROWS
+        }
+    }
+
     fn evaluate(&self, v: &[f64], out: &mut [f64]) -> Status {
         if StackModel::is_fem(v) {
             return self.evaluate_fem(v, out);

@@ -1,6 +1,7 @@
 //! The parallel evaluation loop.
 //!
-//! A run's index range is cut into blocks of [`BLOCK_ROWS`] design points. Groups of blocks are
+//! A run's index range is cut into blocks of [`BLOCK_ROWS`] design points (or fewer, when the
+//! model says its points are slow: [`Model::block_rows`], the smallest over the run). Groups of blocks are
 //! evaluated and encoded on the rayon pool (each block by one task: point, model, encoder),
 //! then handed to the writer in index order on the calling thread. Nothing a task computes
 //! depends on which thread ran it or when, so the bytes written are the same for any thread
@@ -69,14 +70,15 @@ pub fn execute<E: Encoder>(
     let width = n_inputs + n_outputs;
     let total = run.range.end - run.range.start;
     let bar = run.progress.then(|| progress_bar(total));
-    let group = BLOCK_ROWS * 4 * rayon::current_num_threads() as u64;
+    let block_rows = block_rows(run);
+    let group = block_rows * 4 * rayon::current_num_threads() as u64;
     let mut start = run.range.start;
     while start < run.range.end {
         let end = (start + group).min(run.range.end);
-        let blocks: Vec<(Block, E::Encoded)> = block_starts(start, end)
+        let blocks: Vec<(Block, E::Encoded)> = block_starts(start, end, block_rows)
             .into_par_iter()
             .map(|first| {
-                let last = (first + BLOCK_ROWS).min(end);
+                let last = (first + block_rows).min(end);
                 let rows = (last - first) as usize;
                 let mut block = Block {
                     first_index: first,
@@ -119,9 +121,27 @@ pub fn execute<E: Encoder>(
     Ok(total)
 }
 
-fn block_starts(start: u64, end: u64) -> Vec<u64> {
-    (0..(end - start).div_ceil(BLOCK_ROWS))
-        .map(|k| start + k * BLOCK_ROWS)
+/// The block size of the run: the model's smallest over its design points (at least 1). A
+/// function of the design alone, so the blocks, like the bytes, do not depend on the threads.
+fn block_rows(run: &Run) -> u64 {
+    let n_inputs = run.model.inputs().len();
+    (run.range.start..run.range.end)
+        .into_par_iter()
+        .map_init(
+            || vec![0.0; n_inputs],
+            |values, index| {
+                run.design.point(index, values);
+                run.model.block_rows(values)
+            },
+        )
+        .min()
+        .unwrap_or(BLOCK_ROWS)
+        .clamp(1, BLOCK_ROWS)
+}
+
+fn block_starts(start: u64, end: u64, block_rows: u64) -> Vec<u64> {
+    (0..(end - start).div_ceil(block_rows))
+        .map(|k| start + k * block_rows)
         .collect()
 }
 

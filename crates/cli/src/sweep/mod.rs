@@ -271,6 +271,14 @@ pub trait Model: Send + Sync {
     /// Evaluates one design point: `inputs` in the inputs' order and flag units (choice inputs
     /// as indices), `outputs` pre-filled with NaN.
     fn evaluate(&self, inputs: &[f64], outputs: &mut [f64]) -> Status;
+    /// Design points per unit of parallel work at the point `inputs`: [`engine::BLOCK_ROWS`]
+    /// for models of microseconds a point (a block amortizes scheduling and encoding), fewer
+    /// for models of a second a point, so that a sweep of a few dozen points still uses every
+    /// core and the progress bar moves. The numbers written do not depend on it.
+    fn block_rows(&self, inputs: &[f64]) -> u64 {
+        let _ = inputs;
+        engine::BLOCK_ROWS
+    }
     /// A summary of the run for stderr (for example the best designs), fed every row in index
     /// order; none by default.
     fn summary(&self) -> Option<Box<dyn engine::Observer>> {
