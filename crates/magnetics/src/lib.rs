@@ -19,6 +19,7 @@ pub mod elliptic;
 #[cfg(target_arch = "x86_64")]
 mod elliptic_avx512;
 pub mod error;
+pub mod fem;
 pub mod field;
 #[cfg(target_arch = "x86_64")]
 mod field_avx512;
