@@ -383,6 +383,14 @@ impl<'a> StackPair<'a> {
     /// Newton steps on `ln F0` (nearly linear in the gap) fall back to bisection whenever they
     /// leave it. Converges to `1e-12` of the gap in a few iterations.
     pub fn equilibrium_gap(&self, load: f64, search: (f64, f64)) -> Option<f64> {
+        let start = 0.5 * (search.0 + search.1);
+        self.equilibrium_from(load, search, start).map(|(z, _)| z)
+    }
+
+    /// [`StackPair::equilibrium_gap`] started from `start` (clamped into the search), with
+    /// `dF0/dz` at the gap found: a start near the answer (the design gap, in a sweep) saves
+    /// most of the Newton steps, and the last step's slope saves the stiffness's evaluation.
+    fn equilibrium_from(&self, load: f64, search: (f64, f64), start: f64) -> Option<(f64, f64)> {
         let (mut low, mut high) = search;
         let (f_low, _) = self.magnet_force_and_slope(low);
         if f_low < load {
@@ -393,27 +401,38 @@ impl<'a> StackPair<'a> {
             return None;
         }
         let target = load.ln();
-        let mut z = 0.5 * (low + high);
+        let mut z = if start > low && start < high {
+            start
+        } else {
+            0.5 * (low + high)
+        };
+        let mut slope = f64::NAN;
         for _ in 0..100 {
-            let (f, slope) = self.magnet_force_and_slope(z);
+            let (f, df) = self.magnet_force_and_slope(z);
+            slope = df;
             if f > load {
                 low = z;
             } else {
                 high = z;
             }
             // d ln F / dz = slope / f
-            let newton = z - (f.ln() - target) * f / slope;
+            let newton = z - (f.ln() - target) * f / df;
             let next = if newton > low && newton < high && newton.is_finite() {
                 newton
             } else {
                 0.5 * (low + high)
             };
             if (next - z).abs() <= 1e-12 * z || high - low <= 1e-15 * high {
-                return Some(next);
+                // Newton converges quadratically: the slope at `z`, within 1e-12 of the
+                // answer, is the slope at the answer to far better than the force's accuracy
+                if (next - z).abs() > 1e-9 * z {
+                    slope = self.magnet_force_and_slope(next).1;
+                }
+                return Some((next, slope));
             }
             z = next;
         }
-        Some(z)
+        Some((z, slope))
     }
 
     /// Every design figure at `gap` (m) and `current` (A).
@@ -423,9 +442,8 @@ impl<'a> StackPair<'a> {
         let imax = materials.max_current;
         let force_variation = coefficients.at(imax) - coefficients.at(-imax);
         let equilibrium = self
-            .equilibrium_gap(materials.static_load, materials.search)
-            .map(|z| {
-                let (_, slope) = self.magnet_force_and_slope(z);
+            .equilibrium_from(materials.static_load, materials.search, gap)
+            .map(|(z, slope)| {
                 let stiffness = -slope;
                 let mass = materials.static_load / materials.gravity;
                 let natural_frequency = (stiffness / mass).max(0.0).sqrt() / core::f64::consts::TAU;
