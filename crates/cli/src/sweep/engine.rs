@@ -72,10 +72,8 @@ pub fn execute<E: Encoder>(
     let bar = run.progress.then(|| progress_bar(total));
     let block_rows = block_rows(run);
     let group = block_rows * 4 * rayon::current_num_threads() as u64;
-    let mut start = run.range.start;
-    while start < run.range.end {
-        let end = (start + group).min(run.range.end);
-        let blocks: Vec<(Block, E::Encoded)> = block_starts(start, end, block_rows)
+    let evaluate = |start: u64, end: u64| -> Vec<(Block, E::Encoded)> {
+        block_starts(start, end, block_rows)
             .into_par_iter()
             .map(|first| {
                 let last = (first + block_rows).min(end);
@@ -94,23 +92,32 @@ pub fn execute<E: Encoder>(
                 let encoded = encoder.encode(&block);
                 (block, encoded)
             })
-            .collect();
-        for (block, encoded) in blocks {
-            if let Some(obs) = observer.as_deref_mut() {
-                for r in 0..block.rows() {
-                    let row = &block.values[r * width..(r + 1) * width];
-                    obs.observe(
-                        block.first_index + r as u64,
-                        &row[..n_inputs],
-                        &row[n_inputs..],
-                        &block.status[r],
-                    );
-                }
+            .collect()
+    };
+    // One group is written on this thread while the pool evaluates the next, so that the
+    // writing (half a gigabyte of CSV for a million points) does not leave the cores idle.
+    let mut pending: Vec<(Block, E::Encoded)> = Vec::new();
+    let mut start = run.range.start;
+    loop {
+        let end = (start + group).min(run.range.end);
+        let mut next = None;
+        let mut written = Ok(());
+        let observe_now = observer.as_deref_mut();
+        let write_now = writer.as_mut();
+        let previous = std::mem::take(&mut pending);
+        rayon::in_place_scope(|scope| {
+            if start < end {
+                scope.spawn(|_| next = Some(evaluate(start, end)));
             }
-            writer.write(encoded)?;
-        }
+            written = write_group(previous, n_inputs, write_now, observe_now);
+        });
+        written?;
         if let Some(bar) = &bar {
-            bar.set_position(end - run.range.start);
+            bar.set_position(start - run.range.start);
+        }
+        match next {
+            Some(blocks) => pending = blocks,
+            None => break,
         }
         start = end;
     }
@@ -119,6 +126,31 @@ pub fn execute<E: Encoder>(
         bar.finish_and_clear();
     }
     Ok(total)
+}
+
+/// Hands one group's blocks, in index order, to the observer and the writer.
+fn write_group<'o, Encoded>(
+    blocks: Vec<(Block, Encoded)>,
+    n_inputs: usize,
+    writer: &mut dyn BlockWriter<Encoded>,
+    mut observer: Option<&mut (dyn Observer + 'o)>,
+) -> Result<()> {
+    for (block, encoded) in blocks {
+        if let Some(obs) = observer.as_deref_mut() {
+            let width = block.values.len() / block.rows().max(1);
+            for r in 0..block.rows() {
+                let row = &block.values[r * width..(r + 1) * width];
+                obs.observe(
+                    block.first_index + r as u64,
+                    &row[..n_inputs],
+                    &row[n_inputs..],
+                    &block.status[r],
+                );
+            }
+        }
+        writer.write(encoded)?;
+    }
+    Ok(())
 }
 
 /// The block size of the run: the model's smallest over its design points (at least 1). A
