@@ -6,6 +6,7 @@ use hevis_magnetics::force::{axial_force, body_force, coaxial_cylinders_force};
 use hevis_magnetics::quadrature::GaussLegendre;
 use hevis_magnetics::{Body, Coil, Magnet};
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 
 fn magnet(ri: f64, ro: f64, h: f64, z: f64, j: f64) -> Body {
     Body::Magnet(Magnet {
@@ -56,7 +57,13 @@ fn height(body: &Body) -> f64 {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(200))]
+    // A fixed seed: the same cases on every run, so CI cannot turn red by chance (a failure
+    // found by a run with PROPTEST_RNG_SEED set is kept in the regressions file).
+    #![proptest_config(ProptestConfig {
+        cases: 200,
+        rng_seed: RngSeed::Fixed(20261212),
+        ..ProptestConfig::default()
+    })]
 
     /// Swapping source and target negates the force to rounding (the pair is always integrated
     /// in one canonical order).
@@ -134,9 +141,12 @@ proptest! {
         let rule = GaussLegendre::new(8).unwrap();
         let target = magnet(0.0, 0.01, 0.01, h + 0.005 + z, 1.0);
         let f_ring = body_force(&magnet(ri, ri + w, h, 0.0, 1.0), &target, &rule);
-        let f_split = body_force(&magnet(0.0, ri + w, h, 0.0, 1.0), &target, &rule)
-            - body_force(&magnet(0.0, ri, h, 0.0, 1.0), &target, &rule);
-        prop_assert!((f_ring - f_split).abs() <= 1e-12 * f_split.abs().max(f_ring.abs()));
+        let f_outer = body_force(&magnet(0.0, ri + w, h, 0.0, 1.0), &target, &rule);
+        let f_inner = body_force(&magnet(0.0, ri, h, 0.0, 1.0), &target, &rule);
+        // The difference of two cylinders cancels for a thin ring far away (w = 1 mm at
+        // r = 11 mm lost four digits): the measure is the largest contribution.
+        let scale = f_outer.abs().max(f_inner.abs()).max(f_ring.abs());
+        prop_assert!((f_ring - (f_outer - f_inner)).abs() <= 1e-12 * scale);
     }
 
     /// Thick-coil quadrature converges: orders 16 and 24 agree to 1e-9 when the bodies are

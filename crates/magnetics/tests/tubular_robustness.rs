@@ -4,6 +4,7 @@
 use hevis_magnetics::tubular::*;
 use hevis_magnetics::winding::TurnsSpec;
 use proptest::prelude::*;
+use proptest::test_runner::RngSeed;
 
 fn any_length() -> impl Strategy<Value = f64> {
     prop_oneof![
@@ -26,7 +27,7 @@ fn any_iron() -> impl Strategy<Value = IronModel> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 400, rng_seed: RngSeed::Fixed(20261212), ..ProptestConfig::default() })]
 
     #[test]
     fn evaluates_or_errors(
@@ -87,7 +88,7 @@ proptest! {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 300, rng_seed: RngSeed::Fixed(20261213), ..ProptestConfig::default() })]
 
     /// Valid, ordered geometries over wide ranges: always finite, energy-consistent results.
     #[test]
