@@ -17,22 +17,22 @@ use std::sync::Arc;
 
 const MM: f64 = 1e-3;
 
-/// Parses a body spec (see the [module docs](self)); `flag` names the option it came from.
-pub fn parse_body(flag: &str, spec: &str) -> Result<Body, UsageError> {
-    let bad = |what: String| UsageError(format!("{flag} '{spec}': {what}"));
-    let (kind, rest) = spec
-        .split_once(':')
-        .ok_or_else(|| bad("expected KIND:key=value,... with KIND magnet or coil".into()))?;
-    let allowed: &[&str] = match kind {
-        "magnet" => &["ri_mm", "ro_mm", "h_mm", "z_mm", "j_T"],
-        "coil" => &["ri_mm", "ro_mm", "h_mm", "z_mm", "turns", "current_A"],
-        other => {
-            return Err(bad(format!(
-                "unknown body kind '{other}' (expected magnet or coil)"
-            )))
-        }
-    };
-    let mut values: Vec<(&str, f64)> = Vec::new();
+/// The `key=value` entries of a spec after its `KIND:`: numbers, and the one file-name key
+/// `bh` (an iron's B-H table).
+struct KeyValues<'s> {
+    numbers: Vec<(&'s str, f64)>,
+    file: Option<&'s str>,
+}
+
+/// Splits `rest` into entries, each key in `allowed` and given once, each number finite.
+fn key_values<'s>(
+    rest: &'s str,
+    kind: &str,
+    allowed: &[&str],
+    bad: &dyn Fn(String) -> UsageError,
+) -> Result<KeyValues<'s>, UsageError> {
+    let mut numbers: Vec<(&str, f64)> = Vec::new();
+    let mut file: Option<&str> = None;
     for part in rest.split(',') {
         let part = part.trim();
         if part.is_empty() {
@@ -48,8 +48,12 @@ pub fn parse_body(flag: &str, spec: &str) -> Result<Body, UsageError> {
                 allowed.join(", ")
             )));
         }
-        if values.iter().any(|(k, _)| *k == key) {
+        if numbers.iter().any(|(k, _)| *k == key) || (key == "bh" && file.is_some()) {
             return Err(bad(format!("key '{key}' given twice")));
+        }
+        if key == "bh" {
+            file = Some(value);
+            continue;
         }
         let number: f64 = value
             .parse()
@@ -57,8 +61,27 @@ pub fn parse_body(flag: &str, spec: &str) -> Result<Body, UsageError> {
         if !number.is_finite() {
             return Err(bad(format!("{key}={value} is not finite")));
         }
-        values.push((key, number));
+        numbers.push((key, number));
     }
+    Ok(KeyValues { numbers, file })
+}
+
+/// Parses a body spec (see the [module docs](self)); `flag` names the option it came from.
+pub fn parse_body(flag: &str, spec: &str) -> Result<Body, UsageError> {
+    let bad = |what: String| UsageError(format!("{flag} '{spec}': {what}"));
+    let (kind, rest) = spec
+        .split_once(':')
+        .ok_or_else(|| bad("expected KIND:key=value,... with KIND magnet or coil".into()))?;
+    let allowed: &[&str] = match kind {
+        "magnet" => &["ri_mm", "ro_mm", "h_mm", "z_mm", "j_T"],
+        "coil" => &["ri_mm", "ro_mm", "h_mm", "z_mm", "turns", "current_A"],
+        other => {
+            return Err(bad(format!(
+                "unknown body kind '{other}' (expected magnet or coil)"
+            )))
+        }
+    };
+    let values = key_values(rest, kind, allowed, &bad)?.numbers;
     let get = |key: &str| values.iter().find(|(k, _)| *k == key).map(|&(_, v)| v);
     let need = |key: &str| get(key).ok_or_else(|| bad(format!("missing {key}")));
     let positive = |key: &str, v: f64| {
@@ -133,38 +156,10 @@ pub fn parse_region(flag: &str, spec: &str, label: &str) -> Result<Region, Usage
             )))
         }
     };
-    let mut numbers: Vec<(&str, f64)> = Vec::new();
-    let mut table: Option<&str> = None;
-    for part in rest.split(',') {
-        let part = part.trim();
-        if part.is_empty() {
-            return Err(bad("empty key=value entry".into()));
-        }
-        let (key, value) = part
-            .split_once('=')
-            .ok_or_else(|| bad(format!("'{part}' is not key=value")))?;
-        let (key, value) = (key.trim(), value.trim());
-        if !allowed.contains(&key) {
-            return Err(bad(format!(
-                "unknown key '{key}' for {kind} (allowed: {})",
-                allowed.join(", ")
-            )));
-        }
-        if numbers.iter().any(|(k, _)| *k == key) || (key == "bh" && table.is_some()) {
-            return Err(bad(format!("key '{key}' given twice")));
-        }
-        if key == "bh" {
-            table = Some(value);
-            continue;
-        }
-        let number: f64 = value
-            .parse()
-            .map_err(|_| bad(format!("{key}='{value}' is not a number")))?;
-        if !number.is_finite() {
-            return Err(bad(format!("{key}={value} is not finite")));
-        }
-        numbers.push((key, number));
-    }
+    let KeyValues {
+        numbers,
+        file: table,
+    } = key_values(rest, kind, allowed, &bad)?;
     let get = |key: &str| numbers.iter().find(|(k, _)| *k == key).map(|&(_, v)| v);
     let need = |key: &str| get(key).ok_or_else(|| bad(format!("missing {key}")));
     let ri = get("ri_mm").unwrap_or(0.0);

@@ -47,35 +47,8 @@ impl BhCurve {
     /// Errors unless both columns are finite and strictly increasing from `(0, 0)`, and no
     /// segment is flatter than vacuum (`dB/dH >= mu0`).
     pub fn from_table(h: &[f64], b: &[f64]) -> Result<BhCurve, FemError> {
-        if h.len() != b.len() || h.is_empty() {
-            return Err(FemError::BadBhCurve(format!(
-                "need equally long, non-empty H and B columns (got {} and {})",
-                h.len(),
-                b.len()
-            )));
-        }
-        let mut hs = Vec::with_capacity(h.len() + 1);
-        let mut bs = Vec::with_capacity(b.len() + 1);
-        if !(h[0] == 0.0 && b[0] == 0.0) {
-            hs.push(0.0);
-            bs.push(0.0);
-        }
-        hs.extend_from_slice(h);
-        bs.extend_from_slice(b);
-        for k in 1..hs.len() {
-            let (h0, h1, b0, b1) = (hs[k - 1], hs[k], bs[k - 1], bs[k]);
-            if !(h1.is_finite() && b1.is_finite() && h1 > h0 && b1 > b0) {
-                return Err(FemError::BadBhCurve(format!(
-                    "points must be finite and strictly increasing from (0, 0); point {k} is \
-                     ({h1} A/m, {b1} T) after ({h0} A/m, {b0} T)"
-                )));
-            }
-            if (b1 - b0) < MU0 * (h1 - h0) * (1.0 - 1e-9) {
-                return Err(FemError::BadBhCurve(format!(
-                    "the segment ending at ({h1} A/m, {b1} T) is flatter than vacuum (dB/dH < mu0)"
-                )));
-            }
-        }
+        let (hs, bs) =
+            crate::tubular::circuit::bh_table_points(h, b).map_err(FemError::BadBhCurve)?;
         if hs.len() < 2 {
             return Err(FemError::BadBhCurve(
                 "need at least one point besides (0, 0)".into(),

@@ -20,7 +20,7 @@
 
 use super::element::{evaluate, Point, MAX_POINTS};
 use super::geometry::{Material, Rect};
-use super::mesh::AIR;
+use super::mesh::{Axis, AIR};
 use super::solver::{FemModel, Solution};
 use super::FemError;
 use crate::quadrature::GaussLegendre;
@@ -357,7 +357,9 @@ impl FemModel {
         let mut force = 0.0;
         // horizontal sides: -T_zz at the bottom, +T_zz at the top
         for (z, sign) in [(contour.z_min, -1.0), (contour.z_max, 1.0)] {
-            for (a, b) in self.pieces_along_r(contour.r_min, contour.r_max, z) {
+            for (a, b) in
+                pieces_within_triangles(&self.mesh.r, &self.mesh.z, contour.r_min, contour.r_max, z)
+            {
                 for (r, w) in rule.on_interval(a, b) {
                     let (_, tzz) = t(self.field_recovered(solution, r, z));
                     force += sign * w * core::f64::consts::TAU * r * tzz;
@@ -369,7 +371,9 @@ impl FemModel {
             if r == 0.0 {
                 continue;
             }
-            for (a, b) in self.pieces_along_z(contour.z_min, contour.z_max, r) {
+            for (a, b) in
+                pieces_within_triangles(&self.mesh.z, &self.mesh.r, contour.z_min, contour.z_max, r)
+            {
                 for (z, w) in rule.on_interval(a, b) {
                     let (tzr, _) = t(self.field_recovered(solution, r, z));
                     force += sign * w * core::f64::consts::TAU * r * tzr;
@@ -377,48 +381,6 @@ impl FemModel {
             }
         }
         Ok(force)
-    }
-
-    /// Pieces of the horizontal segment `a..b` at height `z` within single triangles.
-    fn pieces_along_r(&self, a: f64, b: f64, z: f64) -> Vec<(f64, f64)> {
-        let lines = &self.mesh.r.lines;
-        let j = self.mesh.z.cell_of(z);
-        let (z0, z1) = (self.mesh.z.lines[j], self.mesh.z.lines[j + 1]);
-        let v = ((z - z0) / (z1 - z0)).clamp(0.0, 1.0);
-        let mut cuts = vec![a];
-        for i in 0..lines.len() - 1 {
-            let (r0, r1) = (lines[i], lines[i + 1]);
-            for x in [r0, r0 + v * (r1 - r0)] {
-                if x > a && x < b {
-                    cuts.push(x);
-                }
-            }
-        }
-        cuts.push(b);
-        cuts.sort_by(f64::total_cmp);
-        cuts.dedup();
-        cuts.windows(2).map(|w| (w[0], w[1])).collect()
-    }
-
-    /// Pieces of the vertical segment `a..b` at radius `r` within single triangles.
-    fn pieces_along_z(&self, a: f64, b: f64, r: f64) -> Vec<(f64, f64)> {
-        let lines = &self.mesh.z.lines;
-        let i = self.mesh.r.cell_of(r);
-        let (r0, r1) = (self.mesh.r.lines[i], self.mesh.r.lines[i + 1]);
-        let u = ((r - r0) / (r1 - r0)).clamp(0.0, 1.0);
-        let mut cuts = vec![a];
-        for j in 0..lines.len() - 1 {
-            let (z0, z1) = (lines[j], lines[j + 1]);
-            for x in [z0, z0 + u * (z1 - z0)] {
-                if x > a && x < b {
-                    cuts.push(x);
-                }
-            }
-        }
-        cuts.push(b);
-        cuts.sort_by(f64::total_cmp);
-        cuts.dedup();
-        cuts.windows(2).map(|w| (w[0], w[1])).collect()
     }
 
     /// The Lorentz force `-∫ J B_r dV` on the coil regions among `regions` (N).
@@ -568,4 +530,33 @@ impl FemModel {
             [0.0, 2.0 * da_dr]
         }
     }
+}
+
+/// Pieces of the segment `a..b` along the axis `along`, at the coordinate `at` of the axis
+/// `across`, that each lie within one triangle: cut at every grid line of `along` and where the
+/// segment crosses a cell's diagonal (at the same fraction of every cell, since the diagonals
+/// of the structured mesh run corner to corner).
+fn pieces_within_triangles(
+    along: &Axis,
+    across: &Axis,
+    a: f64,
+    b: f64,
+    at: f64,
+) -> Vec<(f64, f64)> {
+    let k = across.cell_of(at);
+    let (c0, c1) = (across.lines[k], across.lines[k + 1]);
+    let fraction = ((at - c0) / (c1 - c0)).clamp(0.0, 1.0);
+    let mut cuts = vec![a];
+    for cell in along.lines.windows(2) {
+        let (x0, x1) = (cell[0], cell[1]);
+        for x in [x0, x0 + fraction * (x1 - x0)] {
+            if x > a && x < b {
+                cuts.push(x);
+            }
+        }
+    }
+    cuts.push(b);
+    cuts.sort_by(f64::total_cmp);
+    cuts.dedup();
+    cuts.windows(2).map(|w| (w[0], w[1])).collect()
 }

@@ -546,12 +546,7 @@ impl FemModel {
         if self.nonlinear {
             if let Some(start) = initial {
                 if start.potential.len() == ni * nj {
-                    for node in 0..ni * nj {
-                        let d = dof(node, ni, nj);
-                        if d != NONE {
-                            x[d as usize] = start.potential[node];
-                        }
-                    }
+                    self.gather_free(&start.potential, &mut x);
                 }
             }
         }
@@ -569,6 +564,17 @@ impl FemModel {
             x = rhs;
             1
         };
+        let potential = self.nodal(&x);
+        Ok(Solution {
+            potential,
+            iterations,
+            scales: scales.to_vec(),
+        })
+    }
+
+    /// The nodal potential of the free unknowns `x` (zero on the axis and the far boundary).
+    fn nodal(&self, x: &[f64]) -> Vec<f64> {
+        let (ni, nj) = self.mesh.node_dims();
         let mut potential = vec![0.0; ni * nj];
         for (node, value) in potential.iter_mut().enumerate() {
             let d = dof(node, ni, nj);
@@ -576,11 +582,18 @@ impl FemModel {
                 *value = x[d as usize];
             }
         }
-        Ok(Solution {
-            potential,
-            iterations,
-            scales: scales.to_vec(),
-        })
+        potential
+    }
+
+    /// The free unknowns of the nodal `potential`, written into `x`.
+    fn gather_free(&self, potential: &[f64], x: &mut [f64]) {
+        let (ni, nj) = self.mesh.node_dims();
+        for (node, &value) in potential.iter().enumerate().take(ni * nj) {
+            let d = dof(node, ni, nj);
+            if d != NONE {
+                x[d as usize] = value;
+            }
+        }
     }
 
     /// The linear response to a small change of the sources, `K(at) dA = f(increment)`, with
@@ -597,15 +610,9 @@ impl FemModel {
             )));
         }
         let n = self.topology.free;
-        let (ni, nj) = self.mesh.node_dims();
         if self.nonlinear {
             let mut x = vec![0.0; n];
-            for node in 0..ni * nj {
-                let d = dof(node, ni, nj);
-                if d != NONE {
-                    x[d as usize] = at.potential[node];
-                }
-            }
+            self.gather_free(&at.potential, &mut x);
             let scales = at.scales.clone();
             self.assemble(&x, &scales, Pass::Matrix);
             self.factorize()?;
@@ -618,13 +625,7 @@ impl FemModel {
         let mut rhs = vec![0.0; n];
         self.assemble_load(increment, &mut rhs);
         self.back_solve(&mut rhs);
-        let mut potential = vec![0.0; ni * nj];
-        for (node, value) in potential.iter_mut().enumerate() {
-            let d = dof(node, ni, nj);
-            if d != NONE {
-                *value = rhs[d as usize];
-            }
-        }
+        let potential = self.nodal(&rhs);
         Ok(Solution {
             potential,
             iterations: 0,
@@ -652,14 +653,7 @@ impl FemModel {
             let mut rhs = vec![0.0; n];
             self.assemble_load(increment, &mut rhs);
             self.back_solve(&mut rhs);
-            let (ni, nj) = self.mesh.node_dims();
-            let mut potential = vec![0.0; ni * nj];
-            for (node, value) in potential.iter_mut().enumerate() {
-                let d = dof(node, ni, nj);
-                if d != NONE {
-                    *value = rhs[d as usize];
-                }
-            }
+            let potential = self.nodal(&rhs);
             out.push(Solution {
                 potential,
                 iterations: 0,
@@ -684,14 +678,7 @@ impl FemModel {
             let mut rhs = vec![0.0; n];
             self.assemble_load(increment, &mut rhs);
             self.back_solve(&mut rhs);
-            let (ni, nj) = self.mesh.node_dims();
-            let mut potential = vec![0.0; ni * nj];
-            for (node, value) in potential.iter_mut().enumerate() {
-                let d = dof(node, ni, nj);
-                if d != NONE {
-                    *value = rhs[d as usize];
-                }
-            }
+            let potential = self.nodal(&rhs);
             potential
         } else {
             self.tangent(at, increment)?.potential

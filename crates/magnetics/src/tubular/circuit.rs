@@ -232,6 +232,45 @@ impl AtanBh {
     }
 }
 
+/// The points of a B-H table from matching `h` (A/m) and `b` (T) columns, with `(0, 0)`
+/// prepended when missing; shared by [`BhTable`] and the finite elements' spline
+/// (`crate::fem::bh::BhCurve`). Errors, as one sentence, unless both columns are finite and
+/// strictly increasing from `(0, 0)` and no segment is flatter than vacuum (`dB/dH >= mu0`, as
+/// for any physical B-H curve).
+pub(crate) fn bh_table_points(h: &[f64], b: &[f64]) -> Result<(Vec<f64>, Vec<f64>), String> {
+    if h.len() != b.len() || h.is_empty() {
+        return Err(format!(
+            "need equally long, non-empty H and B columns (got {} and {})",
+            h.len(),
+            b.len()
+        ));
+    }
+    let mut hs = Vec::with_capacity(h.len() + 1);
+    let mut bs = Vec::with_capacity(b.len() + 1);
+    if !(h[0] == 0.0 && b[0] == 0.0) {
+        hs.push(0.0);
+        bs.push(0.0);
+    }
+    hs.extend_from_slice(h);
+    bs.extend_from_slice(b);
+    for k in 1..hs.len() {
+        let (h0, h1, b0, b1) = (hs[k - 1], hs[k], bs[k - 1], bs[k]);
+        if !(h1.is_finite() && b1.is_finite() && h1 > h0 && b1 > b0) {
+            return Err(format!(
+                "points must be finite and strictly increasing from (0, 0); point {k} is \
+                 ({h1} A/m, {b1} T) after ({h0} A/m, {b0} T)"
+            ));
+        }
+        if (b1 - b0) < MU0 * (h1 - h0) * (1.0 - 1e-9) {
+            return Err(format!(
+                "the segment ending at point {k} ({h1} A/m, {b1} T) is flatter than vacuum \
+                 (dB/dH < mu0)"
+            ));
+        }
+    }
+    Ok((hs, bs))
+}
+
 /// A tabulated B-H curve: points `(H_k, B_k)` from `(0, 0)`, strictly increasing in both, joined
 /// by straight lines; beyond the last point the curve continues with slope `mu0` (the
 /// saturation asymptote of any iron). Odd symmetry gives negative fields.
@@ -246,36 +285,8 @@ impl BhTable {
     /// missing. Errors unless both columns are finite, non-negative and strictly increasing, and
     /// every segment's slope is at least `mu0` (a physical B-H curve is never flatter than vacuum).
     pub fn new(h: &[f64], b: &[f64]) -> Result<Self, DamperError> {
-        if h.len() != b.len() || h.is_empty() {
-            return Err(DamperError::BadBhTable(format!(
-                "need equally long, non-empty H and B columns (got {} and {})",
-                h.len(),
-                b.len()
-            )));
-        }
-        let mut hs = Vec::with_capacity(h.len() + 1);
-        let mut bs = Vec::with_capacity(b.len() + 1);
-        if !(h[0] == 0.0 && b[0] == 0.0) {
-            hs.push(0.0);
-            bs.push(0.0);
-        }
-        hs.extend_from_slice(h);
-        bs.extend_from_slice(b);
-        for k in 1..hs.len() {
-            let (h0, h1, b0, b1) = (hs[k - 1], hs[k], bs[k - 1], bs[k]);
-            if !(h1.is_finite() && b1.is_finite() && h1 > h0 && b1 > b0) {
-                return Err(DamperError::BadBhTable(format!(
-                    "points must be finite and strictly increasing from (0, 0); point {k} is \
-                     ({h1} A/m, {b1} T) after ({h0} A/m, {b0} T)"
-                )));
-            }
-            if (b1 - b0) < MU0 * (h1 - h0) * (1.0 - 1e-9) {
-                return Err(DamperError::BadBhTable(format!(
-                    "segment ending at point {k} ({h1} A/m, {b1} T) is flatter than mu0"
-                )));
-            }
-        }
-        Ok(Self { h: hs, b: bs })
+        let (h, b) = bh_table_points(h, b).map_err(DamperError::BadBhTable)?;
+        Ok(Self { h, b })
     }
 
     /// The field strength column (A/m), from 0.
