@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::hevis;
+use common::{hevis, usage_error};
 use std::collections::HashMap;
 use std::path::PathBuf;
 
@@ -405,19 +405,6 @@ fn dynamic_output_is_identical_for_any_thread_count_and_order() {
     ]);
     let row = alone.lines().nth(1).unwrap();
     assert!(a.lines().any(|l| l == row), "{row}");
-}
-
-/// Runs `args`, expects exit status 2 with a one-line error containing `needle`.
-fn usage_error(args: &[&str], needle: &str) {
-    let out = hevis().args(args).output().expect("runs");
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-    assert!(
-        err.contains(needle),
-        "{args:?}: expected '{needle}' in: {err}"
-    );
-    let lines: Vec<&str> = err.lines().filter(|l| !l.trim().is_empty()).collect();
-    assert_eq!(lines.len(), 1, "{args:?}: more than one line: {err}");
 }
 
 #[test]

@@ -1,33 +1,9 @@
 //! `--model fem` on the command line: `hevis force`, `hevis field`, `hevis sweep stack` and `hevis sweep damper`
 //! against the analytic commands, determinism, and one-line errors with exit status 2.
 
-use assert_cmd::Command;
+mod common;
 
-fn hevis() -> Command {
-    Command::cargo_bin("hevis").expect("the hevis binary is built")
-}
-
-fn stdout_of(args: &[&str]) -> String {
-    let out = hevis().args(args).output().expect("runs");
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8(out.stdout).expect("utf-8")
-}
-
-fn usage_error(args: &[&str], needle: &str) {
-    let out = hevis().args(args).output().expect("runs");
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{args:?}: {err}");
-    assert!(
-        err.contains(needle),
-        "{args:?}: expected '{needle}' in: {err}"
-    );
-    let lines: Vec<&str> = err.lines().filter(|l| !l.trim().is_empty()).collect();
-    assert_eq!(lines.len(), 1, "{args:?}: more than one line: {err}");
-}
+use common::{stdout_of, usage_error};
 
 /// The value of `column` in the first data row of a CSV table.
 fn column(csv: &str, name: &str) -> String {
