@@ -464,9 +464,26 @@ pub fn ellip_k(m: f64) -> f64 {
 }
 
 /// `K` as a function of the complementary modulus `kc = sqrt(1 - m)`.
+///
+/// By Gauss's arithmetic-geometric mean, `K = π / (2 AGM(1, kc))`: one square root a step and
+/// no division until the end, where `cel`'s iteration divides every step (`cel(kc, 1, 1, 1)` is
+/// the same value, and takes over outside `0 < kc <= 1`). The mean is stopped once `a - b` is
+/// below `1e-8 a`: the last arithmetic mean is then within `(a - b)² / (16 a)`, far below an
+/// ulp. Each step is well conditioned, so the result keeps a few ulps; the mpmath reference
+/// tests hold it to the same 2e-15 as `cel`.
 #[inline]
 pub fn ellip_k_kc(kc: f64) -> f64 {
-    cel(kc, 1.0, 1.0, 1.0)
+    let kc = kc.abs();
+    if !(kc > 0.0 && kc <= 1.0) {
+        return cel(kc, 1.0, 1.0, 1.0);
+    }
+    let (mut a, mut b) = (1.0f64, kc);
+    while a - b > 1e-8 * a {
+        let mean = 0.5 * (a + b);
+        b = (a * b).sqrt();
+        a = mean;
+    }
+    core::f64::consts::FRAC_PI_2 / (0.5 * (a + b))
 }
 
 /// Complete elliptic integral of the second kind `E(m)`, parameter `m = k²` (`m <= 1`).
