@@ -14,6 +14,8 @@
 //! form Derby and Olbert (Am. J. Phys. 78, 2010) give. Legendre's integrals are special cases,
 //! with parameter `m = k²` and complementary modulus `kc = sqrt(1 - m)`:
 //! `K(m) = cel(kc, 1, 1, 1)`, `E(m) = cel(kc, 1, 1, kc²)`, `Pi(n|m) = cel(kc, 1 - n, 1, 1)`.
+//! `E` and `Pi` are evaluated so; `K` by the plain arithmetic-geometric mean
+//! `K = π / (2 AGM(1, kc))` (Abramowitz and Stegun 17.6), which needs no division per step.
 //!
 //! # Domain
 //! - `kc` is used through `|kc|`. For `|kc| > 1` the integral is mapped onto `1/|kc|` by the
