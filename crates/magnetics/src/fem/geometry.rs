@@ -91,7 +91,13 @@ impl Rect {
 
 /// Millimetres for messages, rounded to a readable precision.
 pub(crate) fn mm(x: f64) -> f64 {
-    (x * 1e3 * 1e6).round() / 1e6
+    // six significant digits, so that a 0.1 nm gap does not print as 0 mm
+    let v = x * 1e3;
+    if v == 0.0 || !v.is_finite() {
+        return v;
+    }
+    let scale = 10f64.powi(5 - v.abs().log10().floor() as i32);
+    (v * scale).round() / scale
 }
 
 /// The law of a soft-iron region.
@@ -372,4 +378,15 @@ fn validate_region(region: &Region) -> Result<(), FemError> {
         Material::Iron(IronLaw::Saturating(_)) => {}
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn message_millimetres_keep_six_significant_digits() {
+        assert_eq!(super::mm(1e-10), 1e-7);
+        assert_eq!(super::mm(0.0195312512), 19.5313);
+        assert_eq!(super::mm(0.05), 50.0);
+        assert_eq!(super::mm(0.0), 0.0);
+    }
 }
