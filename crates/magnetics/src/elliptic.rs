@@ -53,11 +53,165 @@ use core::f64::consts::FRAC_PI_2;
 /// divergent cases.
 #[inline]
 pub fn cel(kc: f64, p: f64, c: f64, s: f64) -> f64 {
-    let kc = kc.abs();
+    // The common case inline, every other one behind a call: the checks are integer range
+    // tests on the bit patterns (non-negative doubles order like their bits), on the inputs
+    // alone so that no branch waits for the value.
+    if within(kc.abs(), THREE_STEP_MIN_KC, 1.0)
+        && within(p.abs(), FRACTION_MIN_P, FRACTION_MAX_P)
+        && within(c.abs().max(s.abs()), FRACTION_MIN_CS, FRACTION_MAX_CS)
+    {
+        return cel_fraction(kc.abs(), p, c, s);
+    }
+    cel_general(kc.abs(), p, c, s)
+}
+
+/// `lo <= x <= hi` for `x`, `lo`, `hi` non-negative or NaN (NaN is outside), in one
+/// subtraction and one comparison.
+#[inline(always)]
+fn within(x: f64, lo: f64, hi: f64) -> bool {
+    x.to_bits().wrapping_sub(lo.to_bits()) <= hi.to_bits() - lo.to_bits()
+}
+
+/// Every case but the common one: `kc` below `THREE_STEP_MIN_KC` or above 1, `p` outside the
+/// fraction form's range, and the special values.
+#[inline(never)]
+fn cel_general(kc: f64, p: f64, c: f64, s: f64) -> f64 {
     if kc > 0.0 && kc <= 1.0 && p != 0.0 && p.is_finite() && c.is_finite() && s.is_finite() {
         return cel_core(kc, p, c, s);
     }
     cel_special(kc, p, c, s)
+}
+
+/// Smallest `|p|` [`cel_fraction`] takes. Over its four steps the characteristic's fractions
+/// and the finish's products stay between `1e-284` and `1e283` for every `kc` in
+/// `[THREE_STEP_MIN_KC, 1]` and `|p|` in range; the numerator fractions stay between `1e-87`
+/// and `1e277` times `max(|c|, |s|)` (the test `fraction_path_matches_the_landen_path` walks
+/// the corners).
+const FRACTION_MIN_P: f64 = 1e-12;
+/// Largest `|p|` [`cel_fraction`] takes (see [`FRACTION_MIN_P`]).
+const FRACTION_MAX_P: f64 = 1e8;
+/// Smallest `max(|c|, |s|)` [`cel_fraction`] takes: below about `1e-221` a numerator fraction
+/// could be subnormal. (A NaN `c` or `s` passes this test through `max` and gives NaN, as the
+/// general path would.)
+const FRACTION_MIN_CS: f64 = 1e-200;
+/// Largest `max(|c|, |s|)` [`cel_fraction`] takes: above about `2e31` a numerator fraction
+/// could overflow.
+const FRACTION_MAX_CS: f64 = 1e30;
+
+/// `a b + c`, fused where the target has FMA (one rounding, one instruction) and plain
+/// elsewhere (a software `fma` call would cost more than it saves). Either way the kernels keep
+/// their accuracy bounds; a given build is deterministic.
+#[inline(always)]
+pub(crate) fn fused(a: f64, b: f64, c: f64) -> f64 {
+    if cfg!(target_feature = "fma") {
+        a.mul_add(b, c)
+    } else {
+        a * b + c
+    }
+}
+
+/// [`cel_core`] with the Landen state carried as fractions, for `THREE_STEP_MIN_KC <= kc <= 1`,
+/// `FRACTION_MIN_P <= |p| <= FRACTION_MAX_P` and `FRACTION_MIN_CS <= max(|c|, |s|) <=
+/// FRACTION_MAX_CS`.
+///
+/// Why: the plain iteration spends a square root and a reciprocal per step, and both run on the
+/// one divider. Writing `pp = P/Q`, `cc = C/D`, `ss = S/D` turns a step into products,
+/// `P' = P² + kk Q²`, `Q' = P Q`, `C' = C P + S Q`, `S' = 2 (S P + C kk Q)`, `D' = D P`, and
+/// one division is left, in the finish. Both signs of `p` share one prelude, which is the
+/// first step done in closed form: with `X = |p|, Y = 1` for `p > 0` and
+/// `X = kc² - p, Y = 1 - p` for `p < 0` (Bulirsch's map of the principal value,
+/// `pp² = X/Y`), and `(α, β) = (c, s)` or `(c - s, c kc² - s)`, the state after one step is
+/// `P = X + kc Y`, `Q = sqrt(X Y)`, `C = α X + β Y`, `S = 2 Q (β + α kc)` and `D = Q²`; as `D`
+/// then gains the same factors as `Q`, `D = sqrt(X Y) Q` throughout and is not carried. Four
+/// more steps bring the scaled means within `δ <= 2e-9` (at `kc = 0.004`), so the finish needs
+/// only its first-order term, `(π/2) [S + C em + (δ/4)(C em e + S (b + e))/b] / (em sqrt(XY) b)`
+/// with `e = em Q`, `b = e + P` (the expansion of [`Lane::finish`] multiplied through by the
+/// fractions' denominators). Every sum but `C P + S Q` and `α X + β Y` (the c and s parts,
+/// which the plain iteration sums too) has terms of one sign, so the fractions round like the
+/// plain step; the bounds on `p` keep them inside the exponent range, where their degree grows
+/// to sixteen. About 1.5 times faster than the plain iteration on random inputs.
+#[inline(always)]
+fn cel_fraction(kc: f64, p: f64, c: f64, s: f64) -> f64 {
+    let f = kc * kc;
+    let magnitude = p.abs();
+    // 0 or 1 and ±1 rather than branches: the sign of p is data, and a mispredicted branch
+    // costs more than these four fused operations.
+    let negative = if p < 0.0 { 1.0 } else { 0.0 };
+    let sign = 1.0f64.copysign(p);
+    let x = fused(negative, f, magnitude);
+    let y = fused(negative, magnitude, 1.0);
+    let alpha = fused(-negative, s, c);
+    let beta = fused(negative * c, f, sign * s);
+    let root = (x * y).sqrt();
+    let mut state = Fraction {
+        p: fused(kc, y, x),
+        q: root,
+        c: fused(alpha, x, beta * y),
+        s: (root + root) * fused(alpha, kc, beta),
+    };
+    // Bulirsch's scaled means, carried as `twice_em = 2 em` so that a step is one square root,
+    // one product and one fused update: `k = 2 sqrt(kk)`, `kk' = k em`, `em' = em + k`.
+    let mut twice_em = 2.0 + (kc + kc);
+    let mut twice_em_before = twice_em;
+    let mut half_k = 0.0;
+    let mut kk = kc;
+    for _ in 0..4 {
+        half_k = kk.sqrt();
+        kk = half_k * twice_em;
+        state.step(kk);
+        twice_em_before = twice_em;
+        twice_em = fused(4.0, half_k, twice_em);
+    }
+    state.finish(
+        root,
+        0.5 * twice_em,
+        fused(0.5, twice_em_before, -2.0 * half_k),
+    )
+}
+
+/// The Landen state `pp = p/q`, `cc = c/d`, `ss = s/d` of [`cel_fraction`], where
+/// `d = sqrt(X Y) q` is implied.
+#[derive(Clone, Copy)]
+struct Fraction {
+    p: f64,
+    q: f64,
+    c: f64,
+    s: f64,
+}
+
+impl Fraction {
+    /// [`Lane::step`] on the fractions.
+    #[inline(always)]
+    fn step(&mut self, kk: f64) {
+        let Fraction { p, q, c, s } = *self;
+        let kq = kk * q;
+        let twice = fused(s, p, c * kq);
+        *self = Fraction {
+            p: fused(p, p, kq * q),
+            q: p * q,
+            c: fused(c, p, s * q),
+            s: twice + twice,
+        };
+    }
+
+    /// The first-order finish once the means agree to `δ = ((g - k)/em)²` (see
+    /// [`cel_fraction`]): one division `z = 1/(em root q b)` gives `1/b = em root q z` and
+    /// `1/em = root q b z`.
+    #[inline(always)]
+    fn finish(&self, root: f64, em: f64, g_minus_k: f64) -> f64 {
+        let Fraction { p, q, c, s } = *self;
+        let e = em * q;
+        let b = e + p;
+        let e_root = e * root;
+        let z = 1.0 / (e_root * b);
+        let inv_b = e_root * z;
+        let inv_em = (root * q) * (b * z);
+        let t = g_minus_k * inv_em;
+        let quarter_delta = 0.25 * (t * t);
+        let main = fused(c, em, s);
+        let tail = fused(c * em, e, s * (b + e)) * inv_b;
+        FRAC_PI_2 * (z * q) * fused(quarter_delta, tail, main)
+    }
 }
 
 /// The cases outside the iteration's home domain `0 < kc <= 1`, finite nonzero `p`.
@@ -784,6 +938,51 @@ mod tests {
         assert!(close(cel(0.0, 2.0, 1.0, 0.0), PI / 4.0, 1e-16));
         assert!(cel(f64::NAN, 1.0, 1.0, 1.0).is_nan());
         assert_eq!(cel(f64::INFINITY, 1.0, 1.0, 1.0), 0.0);
+    }
+
+    /// The fraction form against the plain Landen iteration at the corners of its domain,
+    /// held to 4e-15 of the larger of the c and s parts.
+    #[test]
+    fn fraction_path_matches_the_landen_path() {
+        let moduli = [THREE_STEP_MIN_KC, 0.0041, 0.01, 0.1, 0.5, 0.999, 1.0];
+        let magnitudes = [FRACTION_MIN_P, 1e-6, 0.5, 1.0, 2.0, 1e4, FRACTION_MAX_P];
+        let weights = [
+            (1.0, 0.0),
+            (0.0, 1.0),
+            (0.7, -0.3),
+            (1.0, 1.0),
+            (FRACTION_MIN_CS, 0.0),
+            (FRACTION_MAX_CS, -FRACTION_MAX_CS),
+        ];
+        for &kc in &moduli {
+            for &m in &magnitudes {
+                for p in [m, -m] {
+                    let c_part = cel_core(kc, p, 1.0, 0.0);
+                    let s_part = cel_core(kc, p, 0.0, 1.0);
+                    for &(c, s) in &weights {
+                        let want = cel_core(kc, p, c, s);
+                        let got = cel_fraction(kc, p, c, s);
+                        let scale = (c * c_part).abs().max((s * s_part).abs());
+                        assert!(
+                            (got - want).abs() <= 4e-15 * scale,
+                            "kc {kc}, p {p}, c {c}, s {s}: {got} vs {want}"
+                        );
+                    }
+                }
+            }
+        }
+        // Outside the guards the general path answers.
+        assert!(cel(0.5, 2.0, f64::INFINITY, 1.0).is_nan());
+        assert!(close(
+            cel(0.5, 2.0, 1e300, 0.0) / 1e300,
+            cel(0.5, 2.0, 1.0, 0.0),
+            1e-15
+        ));
+        assert!(close(
+            cel(0.5, 2.0, 1e-250, 0.0) * 1e250,
+            cel(0.5, 2.0, 1.0, 0.0),
+            1e-15
+        ));
     }
 
     #[test]
