@@ -86,6 +86,37 @@ fn cel_matches_mpmath_to_2e15_of_the_largest_contribution() {
             r[4]
         );
     }
+    // Again with the points of the fraction form's domain packed together, so that whole
+    // vector groups take it (in file order most groups mix in a point outside it).
+    let inside: Vec<&(Vec<f64>, String)> = rows
+        .iter()
+        .filter(|(r, _)| {
+            let cs = r[2].abs().max(r[3].abs());
+            (0.004..=1.0).contains(&r[0].abs())
+                && (1e-12..=1e8).contains(&r[1].abs())
+                && (1e-200..=1e30).contains(&cs)
+        })
+        .collect();
+    assert!(
+        inside.len() >= 400,
+        "{} points in the fraction domain",
+        inside.len()
+    );
+    let column = |j: usize| -> Vec<f64> { inside.iter().map(|(r, _)| r[j]).collect() };
+    let mut packed = vec![0.0; inside.len()];
+    cel_batch(&column(0), &column(1), &column(2), &column(3), &mut packed);
+    for ((r, region), got) in inside.iter().map(|x| (&x.0, &x.1)).zip(&packed) {
+        let e = error(*got, r[4], r[5]);
+        assert!(
+            e <= 2e-15,
+            "{region} (packed): cel_batch({}, {}, {}, {}) = {got:e}, mpmath {:e}",
+            r[0],
+            r[1],
+            r[2],
+            r[3],
+            r[4]
+        );
+    }
     eprintln!(
         "cel: {} points, worst error {:.2e} of the scale ({})",
         rows.len(),

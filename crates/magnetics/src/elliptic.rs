@@ -38,12 +38,22 @@
 //! value, cancel).
 //!
 //! # Speed
-//! The iteration converges quadratically. It stops as soon as the scaled means agree to
-//! `δ <= 2.5e-6` and finishes with the closed-form second-order expansion of the remaining
-//! integral (exact to `O(δ³)`), which saves about two square roots against Bulirsch's finish:
-//! one to three steps for `kc` in `[0.01, 1]`. Each step costs one square root and, per integral,
-//! one reciprocal. The step count depends only on `kc`, which is what lets [`cel_batch`] run a
-//! whole chunk of lanes through a fixed count without per-lane branches.
+//! The iteration converges quadratically, and its step count depends only on `kc`, which is
+//! what lets [`cel_batch`] run a whole chunk of lanes through a fixed count without per-lane
+//! branches. Two forms of it:
+//! - the common case, `0.004 <= kc <= 1` with `1e-12 <= |p| <= 1e8` and `c`, `s` of ordinary
+//!   size, carries the Landen state as fractions (`cel_fraction`): five square roots and one
+//!   division a call, four steps and a first-order finish, no branch on the sign of `p`;
+//! - everything else runs the plain iteration with a reciprocal per step, stopping once the
+//!   scaled means agree to `δ <= 2e-4` and finishing with the third-order expansion of the
+//!   remaining integral (exact to `O(δ⁴)`), which saves about two square roots against
+//!   Bulirsch's own finish. The field and force kernels use this form, sharing one iteration
+//!   among several integrals of one modulus.
+//!
+//! Measured beside `ellip::cel` on the benchmark's random inputs (`benches/kernels.rs`): the
+//! scalar `cel` 1.2-1.35x faster, [`cel_batch`] about 6x. The scalar kernel is bound by the
+//! latency of its chain of four dependent square roots and by the FMA work of the steps, not by
+//! the divider any more; a 2x scalar gain would need fewer dependent square roots.
 
 use core::f64::consts::FRAC_PI_2;
 
@@ -80,6 +90,20 @@ fn cel_general(kc: f64, p: f64, c: f64, s: f64) -> f64 {
         return cel_core(kc, p, c, s);
     }
     cel_special(kc, p, c, s)
+}
+
+/// The domain of [`cel_fraction`], for the vector kernels that share its algorithm.
+pub(crate) mod fraction_bounds {
+    /// Smallest `|kc|`.
+    pub const MIN_KC: f64 = super::THREE_STEP_MIN_KC;
+    /// Smallest `|p|`.
+    pub const MIN_P: f64 = super::FRACTION_MIN_P;
+    /// Largest `|p|`.
+    pub const MAX_P: f64 = super::FRACTION_MAX_P;
+    /// Smallest `max(|c|, |s|)`.
+    pub const MIN_CS: f64 = super::FRACTION_MIN_CS;
+    /// Largest `max(|c|, |s|)`.
+    pub const MAX_CS: f64 = super::FRACTION_MAX_CS;
 }
 
 /// Smallest `|p|` [`cel_fraction`] takes. Over its four steps the characteristic's fractions
@@ -685,12 +709,14 @@ const BATCH_LANES: usize = 8;
 
 /// [`cel`] over arrays: `out[i] = cel(kc[i], p[i], c[i], s[i])`.
 ///
-/// The inputs are processed in chunks of eight lanes. Each chunk runs the iteration a fixed number
-/// of times, set by the chunk's smallest `kc` (the slowest to converge), with no per-lane branch.
-/// On CPUs with AVX-512 (detected at run time) four chunks run interleaved in 512-bit registers,
-/// with reciprocals and square roots from the hardware estimates refined by Newton's method on
-/// the FMA units (see `elliptic_avx512`); elsewhere the compiler vectorizes the same chunk code.
-/// Lanes outside the iteration's home domain (`kc = 0`, `p = 0`, non-finite inputs) are
+/// The inputs are processed in chunks of eight lanes with no per-lane branch. A chunk whose
+/// lanes are all inside the fraction form's domain (see the [module documentation](self)) runs
+/// the scalar kernel's fraction form across its lanes; any other chunk runs the plain iteration
+/// a fixed number of times, set by its smallest `kc` (the slowest to converge). On CPUs with
+/// AVX-512 (detected at run time) four chunks run interleaved in 512-bit registers, with some
+/// square roots and every reciprocal from the hardware estimates refined by Newton's method on
+/// the FMA units (see `elliptic_avx512`); elsewhere the compiler vectorizes the same chunk
+/// code. Lanes outside the iteration's home domain (`kc = 0`, `p = 0`, non-finite inputs) are
 /// recomputed by the scalar [`cel`]. Values agree with [`cel`] to a few ulps.
 ///
 /// # Panics
@@ -703,7 +729,9 @@ pub fn cel_batch(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out: &mut [f64]) {
     );
     #[cfg(target_arch = "x86_64")]
     {
-        if std::arch::is_x86_feature_detected!("avx512f") {
+        if std::arch::is_x86_feature_detected!("avx512f")
+            && std::env::var_os("HEVIS_NO512").is_none()
+        {
             // SAFETY: the CPU supports AVX-512F, checked just above.
             unsafe { cel_batch_avx512(kc, p, c, s, out) };
             return;
@@ -739,6 +767,23 @@ fn cel_batch_generic(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out: &mut [f64
     let (out_chunks, out_tail) = out.split_at_mut(whole);
     for (i, chunk) in out_chunks.chunks_exact_mut(BATCH_LANES).enumerate() {
         let range = i * BATCH_LANES..(i + 1) * BATCH_LANES;
+        let inside = range.clone().all(|j| {
+            within(kc[j].abs(), THREE_STEP_MIN_KC, 1.0)
+                && within(p[j].abs(), FRACTION_MIN_P, FRACTION_MAX_P)
+                && within(c[j].abs().max(s[j].abs()), FRACTION_MIN_CS, FRACTION_MAX_CS)
+        });
+        if inside {
+            cel_fraction_chunk(
+                lanes(&kc[range.clone()]),
+                lanes(&p[range.clone()]),
+                lanes(&c[range.clone()]),
+                lanes(&s[range]),
+                chunk
+                    .first_chunk_mut()
+                    .expect("chunks_exact_mut yields BATCH_LANES"),
+            );
+            continue;
+        }
         cel_chunk(
             lanes(&kc[range.clone()]),
             lanes(&p[range.clone()]),
@@ -758,6 +803,74 @@ fn cel_batch_generic(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out: &mut [f64
 #[inline(always)]
 fn lanes(x: &[f64]) -> &[f64; BATCH_LANES] {
     x.first_chunk().expect("a chunk of BATCH_LANES")
+}
+
+/// [`cel_fraction`] on a chunk of lanes, struct-of-arrays and one operation across all lanes at
+/// a time, so that the compiler vectorizes it (the per-lane function, called in a loop, it does
+/// not). Every lane must be inside the fraction form's domain.
+#[inline(always)]
+fn cel_fraction_chunk(
+    kc: &[f64; BATCH_LANES],
+    p: &[f64; BATCH_LANES],
+    c: &[f64; BATCH_LANES],
+    s: &[f64; BATCH_LANES],
+    out: &mut [f64; BATCH_LANES],
+) {
+    const W: usize = BATCH_LANES;
+    let (mut fp, mut fq, mut fc, mut fs, mut root) =
+        ([0.0; W], [0.0; W], [0.0; W], [0.0; W], [0.0; W]);
+    let mut kk = [0.0; W];
+    for i in 0..W {
+        let k = kc[i].abs();
+        let f = k * k;
+        let magnitude = p[i].abs();
+        let negative = if p[i] < 0.0 { 1.0 } else { 0.0 };
+        let sign = 1.0f64.copysign(p[i]);
+        let x = fused(negative, f, magnitude);
+        let y = fused(negative, magnitude, 1.0);
+        let alpha = fused(-negative, s[i], c[i]);
+        let beta = fused(negative * c[i], f, sign * s[i]);
+        root[i] = (x * y).sqrt();
+        fp[i] = fused(k, y, x);
+        fq[i] = root[i];
+        fc[i] = fused(alpha, x, beta * y);
+        fs[i] = (root[i] + root[i]) * fused(alpha, k, beta);
+        kk[i] = k;
+    }
+    let mut twice_em = [0.0; W];
+    for i in 0..W {
+        twice_em[i] = 2.0 + (kk[i] + kk[i]);
+    }
+    let mut twice_em_before = twice_em;
+    let mut half_k = [0.0; W];
+    for _ in 0..4 {
+        for i in 0..W {
+            half_k[i] = kk[i].sqrt();
+            kk[i] = half_k[i] * twice_em[i];
+            let kq = kk[i] * fq[i];
+            let twice = fused(fs[i], fp[i], fc[i] * kq);
+            let (p0, q0, c0) = (fp[i], fq[i], fc[i]);
+            fp[i] = fused(p0, p0, kq * q0);
+            fq[i] = p0 * q0;
+            fc[i] = fused(c0, p0, fs[i] * q0);
+            fs[i] = twice + twice;
+            twice_em_before[i] = twice_em[i];
+            twice_em[i] = fused(4.0, half_k[i], twice_em[i]);
+        }
+    }
+    for i in 0..W {
+        let state = Fraction {
+            p: fp[i],
+            q: fq[i],
+            c: fc[i],
+            s: fs[i],
+        };
+        out[i] = state.finish(
+            root[i],
+            0.5 * twice_em[i],
+            fused(0.5, twice_em_before[i], -2.0 * half_k[i]),
+        );
+    }
 }
 
 /// Landen steps (after the first) that [`landen`] takes for modulus `kc` in `(0, 1]`.
@@ -985,36 +1098,65 @@ mod tests {
         ));
     }
 
+    /// Every batch path against the scalar kernel: the dispatched one (AVX-512 here) and the
+    /// portable one, on a spread that mixes in special lanes and on one wholly inside the
+    /// fraction form's domain (so that whole vector groups take it).
     #[test]
     fn batch_matches_scalar() {
-        let mut kc = Vec::new();
-        let mut p = Vec::new();
-        let mut c = Vec::new();
-        let mut s = Vec::new();
-        for i in 0..203 {
+        let spread = |i: usize| {
             let t = i as f64;
-            kc.push(10f64.powf(-3.0 + 6.0 * ((t * 0.618).fract())));
-            p.push(if i % 3 == 0 {
+            let kc = 10f64.powf(-3.0 + 6.0 * ((t * 0.618).fract()));
+            let p = if i % 3 == 0 {
                 -(t + 1.0) * 0.37
             } else {
                 (t + 1.0) * 0.11
-            });
-            c.push((t * 0.3).sin());
-            s.push((t * 0.7).cos());
-        }
-        kc[5] = 0.0;
-        p[7] = 0.0;
-        s[7] = 0.0;
-        let mut out = vec![0.0; kc.len()];
-        cel_batch(&kc, &p, &c, &s, &mut out);
-        for i in 0..kc.len() {
-            let want = cel(kc[i], p[i], c[i], s[i]);
-            let scale = want.abs().max(1.0);
-            assert!(
-                (out[i] - want).abs() <= 4e-15 * scale || (out[i].is_infinite() && want == out[i]),
-                "lane {i}: {} vs {want}",
-                out[i]
-            );
+            };
+            (kc, p, (t * 0.3).sin(), (t * 0.7).cos())
+        };
+        let inside = |i: usize| {
+            let t = i as f64;
+            let kc = 10f64.powf(-2.3 * ((t * 0.618).fract()));
+            let m = 10f64.powf(-12.0 + 20.0 * ((t * 0.377).fract()));
+            let p = if i % 4 == 1 { -m } else { m };
+            (kc, p, (t * 0.3).sin(), (t * 0.7).cos())
+        };
+        for (name, make, n) in [
+            ("spread", &spread as &dyn Fn(usize) -> _, 203),
+            ("inside", &inside, 517),
+        ] {
+            let (mut kc, mut p, mut c, mut s) = (vec![], vec![], vec![], vec![]);
+            for i in 0..n {
+                let (a, b, x, y) = make(i);
+                kc.push(a);
+                p.push(b);
+                c.push(x);
+                s.push(y);
+            }
+            if name == "spread" {
+                kc[5] = 0.0;
+                p[7] = 0.0;
+                s[7] = 0.0;
+            }
+            let mut dispatched = vec![0.0; n];
+            let mut portable = vec![0.0; n];
+            cel_batch(&kc, &p, &c, &s, &mut dispatched);
+            cel_batch_generic(&kc, &p, &c, &s, &mut portable);
+            for i in 0..n {
+                let want = cel(kc[i], p[i], c[i], s[i]);
+                let scale = (c[i] * cel(kc[i], p[i], 1.0, 0.0))
+                    .abs()
+                    .max((s[i] * cel(kc[i], p[i], 0.0, 1.0)).abs());
+                for (path, got) in [("dispatched", dispatched[i]), ("portable", portable[i])] {
+                    assert!(
+                        (got - want).abs() <= 4e-15 * scale || (got.is_infinite() && want == got),
+                        "{name} {path} lane {i}: cel({}, {}, {}, {}) = {got} vs {want}",
+                        kc[i],
+                        p[i],
+                        c[i],
+                        s[i]
+                    );
+                }
+            }
         }
     }
 }

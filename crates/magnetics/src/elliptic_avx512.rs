@@ -1,18 +1,23 @@
-//! The AVX-512 body of [`crate::elliptic::cel_batch`]: eight lanes per register, and every
-//! square root and reciprocal from the fourteen-bit hardware estimates refined by Newton's
-//! method on the fused multiply-add units.
+//! The AVX-512 body of [`crate::elliptic::cel_batch`]: eight lanes per register, four
+//! registers interleaved, square roots and reciprocals shared between the divider and the
+//! fused multiply-add units.
 //!
-//! Why: the scalar and the plainly vectorized kernels are bound by the divider, which serves
-//! `vsqrtpd`/`vdivpd` at about two cycles per lane; the refined estimates cost about a cycle per
-//! lane of FMA work and leave the divider idle. Each estimate gets two Newton steps (14 -> 28 ->
-//! 56 bits) and a final residual correction computed with an exact FMA residual, which makes
-//! the result correct to within about one unit in the last place (the reference tests hold the
-//! batch to the same 2e-15 bound as the scalar `cel`).
+//! Why: `vsqrtpd` on 512-bit registers occupies the divider for about 26 cycles (3.2 a lane)
+//! and `vdivpd` for about 17, while two FMA units take a 512-bit operation each cycle. A square
+//! root from the fourteen-bit estimate refined on the FMA units costs eight operations (one
+//! coupled Goldschmidt step to 28 bits, then Newton's correction with an exact FMA residual, to
+//! about an ulp); a reciprocal seven (three Newton steps). The reference tests hold the batch to
+//! the same 2e-15 bound as the scalar `cel`.
 //!
-//! The algorithm is the scalar one: the branch-free prelude for both signs of `p`, the fold of
-//! `|kc| > 1` onto `1/|kc|`, three Landen steps (or more, for a chunk whose smallest modulus is
-//! below `0.004`), and the third-order finish. Lanes outside the iteration's home domain are
-//! recomputed by the scalar `cel` afterwards.
+//! Two algorithms, chosen per group of four chunks:
+//! - every lane inside the fraction form's domain (the common case): the scalar
+//!   `cel_fraction` across lanes, its prelude and first square root on the divider and the other
+//!   three square roots and the one reciprocal on the FMA units, which balances the two;
+//! - otherwise the plain iteration: the branch-free prelude for both signs of `p`, the fold of
+//!   `|kc| > 1` onto `1/|kc|`, three Landen steps (or more, for a chunk whose smallest modulus
+//!   is below `0.004`) and the third-order finish, square roots on the divider and reciprocals
+//!   on the FMA units. Lanes outside the iteration's home domain are recomputed by the scalar
+//!   `cel` afterwards.
 
 use core::arch::x86_64::*;
 
@@ -97,7 +102,18 @@ pub(crate) unsafe fn cel_chunks(
             // SAFETY: `at + block <= whole <= len` for every slice (checked by the caller).
             core::array::from_fn(|j| unsafe { _mm512_loadu_pd(x.as_ptr().add(at + j * LANES)) })
         };
-        let (result, good) = group(load(kc), load(p), load(c), load(s));
+        let (kcv, pv, cv, sv) = (load(kc), load(p), load(c), load(s));
+        if (0..CHUNKS).all(|j| fraction_domain(kcv[j], pv[j], cv[j], sv[j]) == 0xFF) {
+            // The common case: every lane inside the fraction form's domain.
+            let result = fraction_group(kcv, pv, cv, sv);
+            for (j, r) in result.iter().enumerate() {
+                // SAFETY: as for the loads.
+                unsafe { _mm512_storeu_pd(out.as_mut_ptr().add(at + j * LANES), *r) };
+            }
+            at += block;
+            continue;
+        }
+        let (result, good) = group(kcv, pv, cv, sv);
         for (j, r) in result.iter().enumerate() {
             // SAFETY: as for the loads.
             unsafe { _mm512_storeu_pd(out.as_mut_ptr().add(at + j * LANES), *r) };
@@ -112,6 +128,168 @@ pub(crate) unsafe fn cel_chunks(
         at += block;
     }
     whole
+}
+
+/// Lanes inside the domain of the scalar fraction form (see `elliptic::cel_fraction`):
+/// `0.004 <= |kc| <= 1`, `1e-12 <= |p| <= 1e8`, `1e-200 <= max(|c|, |s|) <= 1e30`.
+#[inline]
+#[target_feature(enable = "avx512f")]
+fn fraction_domain(kc: __m512d, p: __m512d, c: __m512d, s: __m512d) -> __mmask8 {
+    use crate::elliptic::fraction_bounds as bounds;
+    let within = |x: __m512d, lo: f64, hi: f64| {
+        _mm512_cmp_pd_mask::<_CMP_GE_OQ>(x, _mm512_set1_pd(lo))
+            & _mm512_cmp_pd_mask::<_CMP_LE_OQ>(x, _mm512_set1_pd(hi))
+    };
+    let cs = _mm512_max_pd(_mm512_abs_pd(c), _mm512_abs_pd(s));
+    // max_pd returns its second operand when either is NaN: test both for NaN as well.
+    let ordered = _mm512_cmp_pd_mask::<_CMP_ORD_Q>(c, s);
+    within(_mm512_abs_pd(kc), bounds::MIN_KC, 1.0)
+        & within(_mm512_abs_pd(p), bounds::MIN_P, bounds::MAX_P)
+        & within(cs, bounds::MIN_CS, bounds::MAX_CS)
+        & ordered
+}
+
+/// `sqrt(x)` for positive normal `x`, to about an ulp, on the FMA units: the fourteen-bit
+/// estimate `y ≈ 1/sqrt(x)`, one coupled (Goldschmidt) step for `s ≈ sqrt(x)`,
+/// `h ≈ 1/(2 sqrt(x))` to 28 bits, and Newton's correction `s + h (x - s²)` with the residual
+/// from one FMA.
+#[inline]
+#[target_feature(enable = "avx512f")]
+fn sqrt_refined(x: __m512d) -> __m512d {
+    let y = _mm512_rsqrt14_pd(x);
+    let s = _mm512_mul_pd(x, y);
+    let h = _mm512_mul_pd(_mm512_set1_pd(0.5), y);
+    let r = _mm512_fnmadd_pd(s, h, _mm512_set1_pd(0.5));
+    let s = _mm512_fmadd_pd(s, r, s);
+    let h = _mm512_fmadd_pd(h, r, h);
+    _mm512_fmadd_pd(h, _mm512_fnmadd_pd(s, s, x), s)
+}
+
+/// One chunk's state in the fraction form: `pp = fp/fq`, `cc = fc/d`, `ss = fs/d` with
+/// `d = root fq`, and the scaled means as `twice_em = 2 em`.
+#[derive(Clone, Copy)]
+struct FractionChunk {
+    fp: __m512d,
+    fq: __m512d,
+    fc: __m512d,
+    fs: __m512d,
+    root: __m512d,
+    kk: __m512d,
+    half_k: __m512d,
+    twice_em: __m512d,
+    twice_em_before: __m512d,
+}
+
+/// The prelude of `elliptic::cel_fraction`: both signs of `p` by masks, the state after the
+/// first step.
+#[inline]
+#[target_feature(enable = "avx512f")]
+fn fraction_prelude(kc: __m512d, p: __m512d, c: __m512d, s: __m512d) -> FractionChunk {
+    let one = _mm512_set1_pd(1.0);
+    let two = _mm512_set1_pd(2.0);
+    let k = _mm512_abs_pd(kc);
+    let f = _mm512_mul_pd(k, k);
+    let magnitude = _mm512_abs_pd(p);
+    let negative = _mm512_cmp_pd_mask::<_CMP_LT_OQ>(p, _mm512_setzero_pd());
+    let x = _mm512_mask_add_pd(magnitude, negative, magnitude, f);
+    let y = _mm512_mask_add_pd(one, negative, one, magnitude);
+    let alpha = _mm512_mask_sub_pd(c, negative, c, s);
+    let beta = _mm512_mask_blend_pd(negative, s, _mm512_fmsub_pd(c, f, s));
+    // The divider is otherwise idle: this square root and the first of the means run there,
+    // side by side with the FMA work (the divider alone would bound the loop at five).
+    let root = _mm512_sqrt_pd(_mm512_mul_pd(x, y));
+    FractionChunk {
+        fp: _mm512_fmadd_pd(k, y, x),
+        fq: root,
+        fc: _mm512_fmadd_pd(alpha, x, _mm512_mul_pd(beta, y)),
+        fs: _mm512_mul_pd(_mm512_add_pd(root, root), _mm512_fmadd_pd(alpha, k, beta)),
+        root,
+        kk: k,
+        half_k: _mm512_setzero_pd(),
+        twice_em: _mm512_fmadd_pd(two, k, two),
+        twice_em_before: _mm512_setzero_pd(),
+    }
+}
+
+/// One step of the means and the fractions; `DIVIDER` puts its square root on the divider
+/// rather than the FMA units.
+#[inline]
+#[target_feature(enable = "avx512f")]
+fn fraction_step<const DIVIDER: bool>(st: &mut FractionChunk) {
+    st.half_k = if DIVIDER {
+        _mm512_sqrt_pd(st.kk)
+    } else {
+        sqrt_refined(st.kk)
+    };
+    st.kk = _mm512_mul_pd(st.half_k, st.twice_em);
+    let FractionChunk { fp, fq, fc, fs, .. } = *st;
+    let kq = _mm512_mul_pd(st.kk, fq);
+    let twice = _mm512_fmadd_pd(fs, fp, _mm512_mul_pd(fc, kq));
+    st.fp = _mm512_fmadd_pd(fp, fp, _mm512_mul_pd(kq, fq));
+    st.fq = _mm512_mul_pd(fp, fq);
+    st.fc = _mm512_fmadd_pd(fc, fp, _mm512_mul_pd(fs, fq));
+    st.fs = _mm512_add_pd(twice, twice);
+    st.twice_em_before = st.twice_em;
+    st.twice_em = _mm512_fmadd_pd(_mm512_set1_pd(4.0), st.half_k, st.twice_em);
+}
+
+/// The first-order finish of `elliptic::cel_fraction`.
+#[inline]
+#[target_feature(enable = "avx512f")]
+fn fraction_finish(st: &FractionChunk) -> __m512d {
+    let half = _mm512_set1_pd(0.5);
+    let em = _mm512_mul_pd(half, st.twice_em);
+    let g_minus_k = _mm512_fmadd_pd(
+        half,
+        st.twice_em_before,
+        _mm512_mul_pd(_mm512_set1_pd(-2.0), st.half_k),
+    );
+    let e = _mm512_mul_pd(em, st.fq);
+    let b = _mm512_add_pd(e, st.fp);
+    let e_root = _mm512_mul_pd(e, st.root);
+    let z = reciprocal(_mm512_mul_pd(e_root, b));
+    let inv_b = _mm512_mul_pd(e_root, z);
+    let inv_em = _mm512_mul_pd(_mm512_mul_pd(st.root, st.fq), _mm512_mul_pd(b, z));
+    let t = _mm512_mul_pd(g_minus_k, inv_em);
+    let quarter_delta = _mm512_mul_pd(_mm512_set1_pd(0.25), _mm512_mul_pd(t, t));
+    let main = _mm512_fmadd_pd(st.fc, em, st.fs);
+    let tail = _mm512_mul_pd(
+        _mm512_fmadd_pd(
+            _mm512_mul_pd(st.fc, em),
+            e,
+            _mm512_mul_pd(st.fs, _mm512_add_pd(b, e)),
+        ),
+        inv_b,
+    );
+    _mm512_mul_pd(
+        _mm512_mul_pd(
+            _mm512_set1_pd(core::f64::consts::FRAC_PI_2),
+            _mm512_mul_pd(z, st.fq),
+        ),
+        _mm512_fmadd_pd(quarter_delta, tail, main),
+    )
+}
+
+/// `CHUNKS` chunks in the fraction form, every step applied to all of them in turn.
+#[inline]
+#[target_feature(enable = "avx512f")]
+fn fraction_group(
+    kc: [__m512d; CHUNKS],
+    p: [__m512d; CHUNKS],
+    c: [__m512d; CHUNKS],
+    s: [__m512d; CHUNKS],
+) -> [__m512d; CHUNKS] {
+    let mut state: [FractionChunk; CHUNKS] =
+        core::array::from_fn(|j| fraction_prelude(kc[j], p[j], c[j], s[j]));
+    for st in state.iter_mut() {
+        fraction_step::<true>(st);
+    }
+    for _ in 1..4 {
+        for st in state.iter_mut() {
+            fraction_step::<false>(st);
+        }
+    }
+    core::array::from_fn(|j| fraction_finish(&state[j]))
 }
 
 /// `CHUNKS` independent chunks, each step applied to all of them in turn.
