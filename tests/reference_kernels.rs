@@ -51,7 +51,6 @@ fn cel_matches_mpmath_to_2e15_of_the_largest_contribution() {
     assert_eq!(header, ["kc", "p", "c", "s", "value", "scale", "region"]);
     assert!(rows.len() >= 2000, "{} points", rows.len());
     let mut worst = (0.0, String::new());
-    let (mut kc, mut p, mut c, mut s) = (vec![], vec![], vec![], vec![]);
     for (r, region) in &rows {
         let got = cel(r[0], r[1], r[2], r[3]);
         let e = error(got, r[4], r[5]);
@@ -67,27 +66,10 @@ fn cel_matches_mpmath_to_2e15_of_the_largest_contribution() {
         if e > worst.0 {
             worst = (e, region.clone());
         }
-        kc.push(r[0]);
-        p.push(r[1]);
-        c.push(r[2]);
-        s.push(r[3]);
     }
-    let mut out = vec![0.0; rows.len()];
-    cel_batch(&kc, &p, &c, &s, &mut out);
-    for ((r, region), got) in rows.iter().zip(&out) {
-        let e = error(*got, r[4], r[5]);
-        assert!(
-            e <= 2e-15,
-            "{region}: cel_batch({}, {}, {}, {}) = {got:e}, mpmath {:e}",
-            r[0],
-            r[1],
-            r[2],
-            r[3],
-            r[4]
-        );
-    }
-    // Again with the points of the fraction form's domain packed together, so that whole
-    // vector groups take it (in file order most groups mix in a point outside it).
+    // The batch in file order, then with the points of the fraction form's domain packed
+    // together so that whole vector groups take it (in file order most groups mix in a point
+    // outside it).
     let inside: Vec<&(Vec<f64>, String)> = rows
         .iter()
         .filter(|(r, _)| {
@@ -102,20 +84,25 @@ fn cel_matches_mpmath_to_2e15_of_the_largest_contribution() {
         "{} points in the fraction domain",
         inside.len()
     );
-    let column = |j: usize| -> Vec<f64> { inside.iter().map(|(r, _)| r[j]).collect() };
-    let mut packed = vec![0.0; inside.len()];
-    cel_batch(&column(0), &column(1), &column(2), &column(3), &mut packed);
-    for ((r, region), got) in inside.iter().map(|x| (&x.0, &x.1)).zip(&packed) {
-        let e = error(*got, r[4], r[5]);
-        assert!(
-            e <= 2e-15,
-            "{region} (packed): cel_batch({}, {}, {}, {}) = {got:e}, mpmath {:e}",
-            r[0],
-            r[1],
-            r[2],
-            r[3],
-            r[4]
-        );
+    for (order, set) in [
+        ("file order", rows.iter().collect::<Vec<_>>()),
+        ("packed", inside),
+    ] {
+        let column = |j: usize| -> Vec<f64> { set.iter().map(|(r, _)| r[j]).collect() };
+        let mut out = vec![0.0; set.len()];
+        cel_batch(&column(0), &column(1), &column(2), &column(3), &mut out);
+        for ((r, region), got) in set.iter().map(|x| (&x.0, &x.1)).zip(&out) {
+            let e = error(*got, r[4], r[5]);
+            assert!(
+                e <= 2e-15,
+                "{region} ({order}): cel_batch({}, {}, {}, {}) = {got:e}, mpmath {:e}",
+                r[0],
+                r[1],
+                r[2],
+                r[3],
+                r[4]
+            );
+        }
     }
     eprintln!(
         "cel: {} points, worst error {:.2e} of the scale ({})",

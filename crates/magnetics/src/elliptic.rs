@@ -66,13 +66,18 @@ pub fn cel(kc: f64, p: f64, c: f64, s: f64) -> f64 {
     // The common case inline, every other one behind a call: the checks are integer range
     // tests on the bit patterns (non-negative doubles order like their bits), on the inputs
     // alone so that no branch waits for the value.
-    if within(kc.abs(), THREE_STEP_MIN_KC, 1.0)
-        && within(p.abs(), FRACTION_MIN_P, FRACTION_MAX_P)
-        && within(c.abs().max(s.abs()), FRACTION_MIN_CS, FRACTION_MAX_CS)
-    {
+    if in_fraction_domain(kc.abs(), p, c, s) {
         return cel_fraction(kc.abs(), p, c, s);
     }
     cel_general(kc.abs(), p, c, s)
+}
+
+/// Whether [`cel_fraction`] takes `(kc, p, c, s)`, `kc` already made non-negative.
+#[inline(always)]
+fn in_fraction_domain(kc: f64, p: f64, c: f64, s: f64) -> bool {
+    within(kc, THREE_STEP_MIN_KC, 1.0)
+        && within(p.abs(), FRACTION_MIN_P, FRACTION_MAX_P)
+        && within(c.abs().max(s.abs()), FRACTION_MIN_CS, FRACTION_MAX_CS)
 }
 
 /// `lo <= x <= hi` for `x`, `lo`, `hi` non-negative or NaN (NaN is outside), in one
@@ -767,32 +772,23 @@ fn cel_batch_generic(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out: &mut [f64
     let (out_chunks, out_tail) = out.split_at_mut(whole);
     for (i, chunk) in out_chunks.chunks_exact_mut(BATCH_LANES).enumerate() {
         let range = i * BATCH_LANES..(i + 1) * BATCH_LANES;
-        let inside = range.clone().all(|j| {
-            within(kc[j].abs(), THREE_STEP_MIN_KC, 1.0)
-                && within(p[j].abs(), FRACTION_MIN_P, FRACTION_MAX_P)
-                && within(c[j].abs().max(s[j].abs()), FRACTION_MIN_CS, FRACTION_MAX_CS)
-        });
-        if inside {
-            cel_fraction_chunk(
-                lanes(&kc[range.clone()]),
-                lanes(&p[range.clone()]),
-                lanes(&c[range.clone()]),
-                lanes(&s[range]),
-                chunk
-                    .first_chunk_mut()
-                    .expect("chunks_exact_mut yields BATCH_LANES"),
-            );
-            continue;
-        }
-        cel_chunk(
+        let inside = range
+            .clone()
+            .all(|j| in_fraction_domain(kc[j].abs(), p[j], c[j], s[j]));
+        let (k, q, a, b) = (
             lanes(&kc[range.clone()]),
             lanes(&p[range.clone()]),
             lanes(&c[range.clone()]),
             lanes(&s[range]),
-            chunk
-                .first_chunk_mut()
-                .expect("chunks_exact_mut yields BATCH_LANES"),
         );
+        let chunk = chunk
+            .first_chunk_mut()
+            .expect("chunks_exact_mut yields BATCH_LANES");
+        if inside {
+            cel_fraction_chunk(k, q, a, b, chunk);
+        } else {
+            cel_chunk(k, q, a, b, chunk);
+        }
     }
     for (j, o) in out_tail.iter_mut().enumerate() {
         let i = whole + j;
