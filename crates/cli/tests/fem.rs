@@ -431,3 +431,43 @@ fn sweep_damper_refuses_fem_inputs_without_fem_and_bad_geometry() {
         "--tube-overhang-mm",
     );
 }
+
+#[test]
+fn sweep_damper_fem_positions_run_the_time_domain_model_on_the_field_solution() {
+    // over a 0.1 mm stroke the time-domain model on three solved positions reproduces the
+    // small-stroke closed form on the mean position's constants
+    let run = |positions: &str| -> f64 {
+        let mut args = FEM_DAMPER.to_vec();
+        args.extend_from_slice(&[
+            "--amp-mm",
+            "0.1",
+            "--fem-positions",
+            positions,
+            "--steps-per-cycle",
+            "256",
+            "--columns",
+            "damping_energy_N_s_per_m,status",
+        ]);
+        let out = stdout_of(&args);
+        let row = out.lines().nth(1).expect("row").to_string();
+        assert!(row.ends_with(",ok"), "{row}");
+        row.split(',')
+            .next()
+            .expect("value")
+            .parse()
+            .expect("number")
+    };
+    let (closed, dynamic) = (run("1"), run("3"));
+    assert!(
+        (closed - dynamic).abs() < 3e-3 * closed,
+        "{closed} vs {dynamic}"
+    );
+    usage_error(
+        &["sweep", "damper", "--model", "fem", "--fem-positions", "4"],
+        "--fem-positions 4: must be 1 or odd",
+    );
+    usage_error(
+        &["sweep", "damper", "--fem-positions", "3"],
+        "--fem-positions 3: only the finite-element model reads it",
+    );
+}

@@ -189,3 +189,108 @@ fn linkage_table_interpolates_consistently_and_feeds_the_small_stroke_model() {
         "{damping} vs {expected}"
     );
 }
+
+/// The field solution's table drives the coil-by-coil time-domain model: over a small stroke it
+/// reproduces the small-stroke closed form with the mean position's constants (two independent
+/// computations sharing only the constants), and over a stroke that crosses the flux profile the
+/// table converges with its number of positions.
+#[test]
+fn linkage_table_drives_the_dynamic_model() {
+    use hevis_magnetics::tubular::dynamic::{simulate, simulate_with};
+    use hevis_magnetics::tubular::{DynamicOptions, Workspace};
+    let cache = TopologyCache::new();
+    let design = saturating(TubularDamper::default());
+    let fem = TubularFem::new(&design, quick(), &cache).expect("valid design");
+    let machine = design.build().expect("valid");
+    let options = DynamicOptions::default();
+    let mut workspace = Workspace::default();
+    let stroke = |n: usize, amplitude: f64| -> Vec<f64> {
+        (0..n)
+            .map(|i| amplitude * (2.0 * i as f64 / (n - 1) as f64 - 1.0))
+            .collect()
+    };
+    // the lumped profile through the trait is the plain simulation, bit for bit
+    let plain = simulate(
+        &machine,
+        Connection::Standard,
+        0.0,
+        10.0,
+        3e-3,
+        &options,
+        &mut workspace,
+    )
+    .expect("simulate");
+    let through = simulate_with(
+        &machine,
+        &machine.layout,
+        Connection::Standard,
+        0.0,
+        10.0,
+        3e-3,
+        &options,
+        &mut workspace,
+    )
+    .expect("simulate");
+    assert_eq!(plain, through);
+
+    // 0.1 mm: the constants barely change over the stroke
+    let amplitude = 1e-4;
+    let table = fem.table(&stroke(3, amplitude)).expect("solve");
+    for (r_ext, frequency) in [(0.0, 10.0), (5.0, 2.0)] {
+        let (dynamic, _) = simulate_with(
+            &machine,
+            &table,
+            Connection::Standard,
+            r_ext,
+            frequency,
+            amplitude,
+            &options,
+            &mut workspace,
+        )
+        .expect("simulate");
+        let (closed, _) = machine.small_stroke_with_gradients(
+            &table.points[1].gradient,
+            Connection::Standard,
+            r_ext,
+            std::f64::consts::TAU * frequency,
+            amplitude,
+        );
+        let relative =
+            (dynamic.damping_energy - closed.damping_energy).abs() / closed.damping_energy;
+        eprintln!(
+            "R_ext {r_ext}: time domain {:.6} vs closed form {:.6} N s/m ({relative:.1e})",
+            dynamic.damping_energy, closed.damping_energy
+        );
+        assert!(relative < 2e-3, "R_ext {r_ext}");
+        let power = (dynamic.power_load_mean - closed.power_load_mean).abs();
+        assert!(
+            power <= 2e-3 * closed.power_load_mean.max(1e-12),
+            "R_ext {r_ext}"
+        );
+    }
+
+    // 8 mm, a third of the pitch: 9 positions, and every other one of them, agree
+    let amplitude = 8e-3;
+    let nine = fem.table(&stroke(9, amplitude)).expect("solve");
+    let five = hevis_magnetics::fem::tubular::LinkageTable {
+        points: nine.points.iter().step_by(2).cloned().collect(),
+    };
+    let mut damping = |table: &hevis_magnetics::fem::tubular::LinkageTable| {
+        simulate_with(
+            &machine,
+            table,
+            Connection::Standard,
+            0.0,
+            10.0,
+            amplitude,
+            &options,
+            &mut workspace,
+        )
+        .expect("simulate")
+        .0
+        .damping_energy
+    };
+    let (five, nine) = (damping(&five), damping(&nine));
+    eprintln!("8 mm stroke: 5 positions {five:.4}, 9 positions {nine:.4} N s/m");
+    assert!((five - nine).abs() < 1e-2 * nine, "{five} vs {nine}");
+}

@@ -10,7 +10,8 @@
 //! axisymmetric finite elements ([`hevis_magnetics::fem::tubular`]: saturating poles and tube,
 //! the field outside the tube) with the armature at its mean position, and feeds every coil's
 //! force constant `d lambda_k / dx` to the same small-stroke closed form; about a second a
-//! point. Its columns the lumped circuit alone defines (`bm_T`, `flux_per_pitch_Wb_per_m`,
+//! point. With `--fem-positions` an odd count from 3 it solves that many positions over the
+//! stroke and runs the time-domain model on the interpolated constants. Its columns the lumped circuit alone defines (`bm_T`, `flux_per_pitch_Wb_per_m`,
 //! `kv_V_s_per_m`, `damping_short_thesis_N_s_per_m`) are empty, and it adds the cogging force,
 //! its mesh-refinement error, `sum_k K_k^2` and the Newton steps. The library documents each
 //! model's equations, domain and accuracy.
@@ -23,10 +24,13 @@
 
 use std::cell::RefCell;
 
+use rayon::prelude::*;
+
 use super::fem;
 use crate::sweep::{Domain, Input, InputKind, Model, Output, Status};
-use hevis_magnetics::fem::tubular::{TubularFem, TubularFemOptions};
+use hevis_magnetics::fem::tubular::{LinkageTable, TubularFem, TubularFemOptions, TubularPoint};
 use hevis_magnetics::fem::{FemError, TopologyCache};
+use hevis_magnetics::tubular::dynamic::simulate_with;
 use hevis_magnetics::tubular::{
     evaluate_with, AtanBh, Connection, DamperError, DynamicOptions, Evaluation, Excitation,
     FluxProfile, InductanceModel, IronModel, MagnetMaterial, Model as DamperModel, TubularDamper,
@@ -95,6 +99,7 @@ mod at {
     pub const ESTIMATE: usize = 34;
     pub const NEWTON_MAX: usize = 35;
     pub const OVERHANG: usize = 36;
+    pub const FEM_POSITIONS: usize = 37;
 }
 
 /// Index of the model choice `fem` in [`MODELS`].
@@ -313,6 +318,12 @@ pub const INPUTS: &[Input] = &[
         default: "25.4",
         kind: InputKind::Number(Domain::NON_NEGATIVE),
     },
+    Input {
+        name: "fem_positions",
+        help: "armature positions the field is solved at (fem): 1 = the mean position, force constants in the small-stroke closed form; an odd number from 3 = evenly over the stroke, interpolated, and the coil-by-coil time-domain model (--steps-per-cycle, --cycles) run on them, for strokes that cross the flux profile",
+        default: "1",
+        kind: InputKind::Number(Domain::closed(1.0, 65.0).integers()),
+    },
 ];
 
 /// The outputs, in column order: [`Evaluation::COLUMNS`], then the finite-element model's.
@@ -379,11 +390,11 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "tube_flux_density_T",
-        help: "flux density in the conductor tube",
+        help: "flux density in the conductor tube (fem: its largest; over the solved positions with --fem-positions above 1)",
     },
     Output {
         name: "pole_flux_density_T",
-        help: "largest pole flux density (at r_w)",
+        help: "largest pole flux density (at r_w; fem: over the solved positions with --fem-positions above 1)",
     },
     Output {
         name: "damping_short_thesis_N_s_per_m",
@@ -403,7 +414,7 @@ pub const OUTPUTS: &[Output] = &[
     },
     Output {
         name: "newton_iterations",
-        help: "Newton steps of the field solution (fem; 1 for linear iron)",
+        help: "Newton steps of the field solution (fem; 1 for linear iron; the most over the solved positions)",
     },
 ];
 
@@ -440,6 +451,18 @@ impl DamperSweep {
         }
     }
 
+    /// The armature positions of `--fem-positions` (m, scaled): the mean `x0` alone, or an odd
+    /// count evenly over the stroke `x0 ± amplitude`.
+    fn fem_positions(v: &[f64], x0: f64, amplitude: f64) -> Vec<f64> {
+        let n = v[at::FEM_POSITIONS] as usize;
+        if n <= 1 {
+            return vec![x0];
+        }
+        (0..n)
+            .map(|i| x0 + amplitude * (2.0 * i as f64 / (n - 1) as f64 - 1.0))
+            .collect()
+    }
+
     /// The field model of `design` and the armature's mean position (m, scaled).
     fn fem_model(
         &self,
@@ -460,20 +483,54 @@ impl DamperSweep {
             Ok(machine) => machine,
             Err(e) => return Status::Failed(e.to_string()),
         };
-        let point = match self
-            .fem_model(&design, v)
-            .and_then(|(model, x)| model.at(x))
-        {
-            Ok(point) => point,
+        // The positions are independent solutions: solved side by side, so that one point of
+        // many positions uses every core (the sweep's own points already do).
+        let solved = self.fem_model(&design, v).and_then(|(model, x0)| {
+            let solutions: Vec<_> = DamperSweep::fem_positions(v, x0, excitation.amplitude)
+                .par_iter()
+                .map(|&x| model.at(x))
+                .collect();
+            // The first failure in position order, whatever order the threads finished in.
+            let points = solutions.into_iter().collect::<Result<Vec<_>, _>>()?;
+            Ok(LinkageTable { points })
+        });
+        let table = match solved {
+            Ok(table) => table,
             Err(e) => return Status::Failed(e.to_string()),
         };
-        let (performance, damping_short) = machine.small_stroke_with_gradients(
-            &point.gradient,
-            excitation.connection,
-            excitation.load_resistance,
-            excitation.omega(),
-            excitation.amplitude,
-        );
+        // Odd counts put the mean position in the middle.
+        let point = &table.points[table.points.len() / 2];
+        let (performance, damping_short) = if table.points.len() == 1 {
+            machine.small_stroke_with_gradients(
+                &point.gradient,
+                excitation.connection,
+                excitation.load_resistance,
+                excitation.omega(),
+                excitation.amplitude,
+            )
+        } else {
+            let options = DynamicOptions {
+                steps_per_cycle: v[at::STEPS] as usize,
+                cycles: v[at::CYCLES] as usize,
+            };
+            let simulated = WORKSPACE.with(|workspace| {
+                simulate_with(
+                    &machine,
+                    &table,
+                    excitation.connection,
+                    excitation.load_resistance,
+                    excitation.frequency,
+                    excitation.amplitude,
+                    &options,
+                    &mut workspace.borrow_mut(),
+                )
+            });
+            match simulated {
+                Ok(result) => result,
+                Err(e) => return Status::Failed(e.to_string()),
+            }
+        };
+        let largest = |f: fn(&TubularPoint) -> f64| table.points.iter().map(f).fold(0.0, f64::max);
         let values = [
             (3, machine.winding.turns),
             (4, machine.coil_resistance),
@@ -487,14 +544,14 @@ impl DamperSweep {
             (12, performance.power_copper_mean),
             (13, performance.efficiency),
             (14, machine.coil_inductance / machine.coil_resistance),
-            (15, point.tube_flux_density_max),
-            (16, point.pole_flux_density_max),
+            (15, largest(|p| p.tube_flux_density_max)),
+            (16, largest(|p| p.pole_flux_density_max)),
             (fem_out::COGGING, point.cogging.value),
             (
                 fem_out::K_SQUARED,
                 point.gradient.iter().map(|k| k * k).sum(),
             ),
-            (fem_out::NEWTON, point.newton_iterations as f64),
+            (fem_out::NEWTON, largest(|p| p.newton_iterations as f64)),
         ];
         for (column, value) in values {
             if !value.is_finite() {
@@ -629,11 +686,22 @@ impl Model for DamperSweep {
                 v[at::MU_IRON]
             ));
         }
+        let positions = v[at::FEM_POSITIONS];
         if v[at::MODEL] == FEM {
-            let (design, _, _) = DamperSweep::parts(v);
+            if positions > 1.0 && positions % 2.0 != 1.0 {
+                return Err(format!(
+                    "--fem-positions {positions}: must be 1 or odd (the mean position is the middle one)"
+                ));
+            }
+            let (design, excitation, _) = DamperSweep::parts(v);
             return self
                 .fem_model(&design, v)
-                .and_then(|(model, x)| model.check(x))
+                .and_then(|(model, x0)| {
+                    // The stroke's ends are the extreme geometries.
+                    DamperSweep::fem_positions(v, x0, excitation.amplitude)
+                        .iter()
+                        .try_for_each(|&x| model.check(x))
+                })
                 .map_err(|e| {
                     format!(
                         "tau_m_over_tau_i={} tau_mm={} scale={}: {e}",
@@ -642,6 +710,11 @@ impl Model for DamperSweep {
                         v[at::SCALE]
                     )
                 });
+        }
+        if positions != 1.0 {
+            return Err(format!(
+                "--fem-positions {positions}: only the finite-element model reads it; add --model fem"
+            ));
         }
         if v[at::OVERHANG] != 25.4 {
             return Err(format!(

@@ -26,8 +26,9 @@
 //!
 //! [`LinkageTable`] collects positions and interpolates `lambda_k` by cubic Hermite polynomials
 //! on the computed values and slopes, and `K_k` by their derivatives: continuous, consistent,
-//! and ready for [`crate::tubular::Machine::small_stroke_with_gradients`] or a time-domain
-//! model.
+//! and a [`crate::tubular::ForceConstants`] for the time-domain model
+//! ([`crate::tubular::dynamic::simulate_with`]); one position's constants also feed
+//! [`crate::tubular::Machine::small_stroke_with_gradients`].
 
 use std::sync::Arc;
 
@@ -345,6 +346,13 @@ impl<'c> TubularFem<'c> {
 pub struct LinkageTable {
     /// The solved positions, increasing.
     pub points: Vec<TubularPoint>,
+}
+
+impl crate::tubular::ForceConstants for LinkageTable {
+    fn gradients(&self, x: f64, out: &mut [f64]) {
+        let mut linkage = [0.0; crate::tubular::linkage::MAX_COILS];
+        self.interpolate(x, &mut linkage, out);
+    }
 }
 
 impl LinkageTable {

@@ -30,7 +30,7 @@
 //! retraces its positions in the second half), then each pass is `N` channel updates: no
 //! allocation once the [`Workspace`] has grown.
 
-use super::linkage::MAX_COILS;
+use super::linkage::{ForceConstants, MAX_COILS};
 use super::machine::{Channels, Connection, Machine, Performance, MAX_CHANNELS};
 use super::DamperError;
 
@@ -104,6 +104,7 @@ fn foh_coefficients(z: f64) -> (f64, f64, f64) {
 /// A prepared excitation: the channel-constant table for one stroke.
 struct Prepared<'a> {
     machine: &'a Machine,
+    constants: &'a dyn ForceConstants,
     connection: Connection,
     steps: usize,
     channels: usize,
@@ -123,9 +124,36 @@ pub fn simulate(
     options: &DynamicOptions,
     workspace: &mut Workspace,
 ) -> Result<(Performance, f64), DamperError> {
+    simulate_with(
+        machine,
+        &machine.layout,
+        connection,
+        r_ext,
+        frequency,
+        amplitude,
+        options,
+        workspace,
+    )
+}
+
+/// [`simulate`] with the coils' force constants taken from `constants` rather than the
+/// machine's lumped flux profile: for a field solution's table over the stroke
+/// (`crate::fem::tubular::LinkageTable`), which sees saturation and the field outside the tube.
+/// The machine still gives the winding, resistances, inductance and connections.
+#[allow(clippy::too_many_arguments)]
+pub fn simulate_with(
+    machine: &Machine,
+    constants: &dyn ForceConstants,
+    connection: Connection,
+    r_ext: f64,
+    frequency: f64,
+    amplitude: f64,
+    options: &DynamicOptions,
+    workspace: &mut Workspace,
+) -> Result<(Performance, f64), DamperError> {
     options.validate()?;
     let prepared = prepare(
-        machine, connection, frequency, amplitude, options, workspace,
+        machine, constants, connection, frequency, amplitude, options, workspace,
     );
     let loaded = run(&prepared, r_ext, options.cycles, workspace);
     let shorted = if r_ext == 0.0 {
@@ -138,6 +166,7 @@ pub fn simulate(
 
 fn prepare<'a>(
     machine: &'a Machine,
+    constants: &'a dyn ForceConstants,
     connection: Connection,
     frequency: f64,
     amplitude: f64,
@@ -160,12 +189,13 @@ fn prepare<'a>(
     for j in 0..=half {
         let theta = (j as f64 - quarter as f64) * dtheta;
         let x = machine.armature_offset + amplitude * theta.sin();
-        machine.layout.linkage_gradients(x, &mut grads);
+        constants.gradients(x, &mut grads);
         machine.channel_constants(connection, &grads, &mut k);
         workspace.table[j * channels..(j + 1) * channels].copy_from_slice(&k[..channels]);
     }
     Prepared {
         machine,
+        constants,
         connection,
         steps,
         channels,
@@ -343,7 +373,7 @@ fn refine_peak(
     let t_start = (peak_step as f64 - 1.0) * h;
     let constants = |t: f64, k: &mut [f64; MAX_CHANNELS], grads: &mut [f64; MAX_COILS]| {
         let x = p.machine.armature_offset + p.amplitude * (p.omega * t).sin();
-        p.machine.layout.linkage_gradients(x, grads);
+        p.constants.gradients(x, grads);
         p.machine.channel_constants(p.connection, grads, k);
         p.amplitude * p.omega * (p.omega * t).cos()
     };

@@ -236,6 +236,21 @@ impl CoilLayout {
     }
 }
 
+/// Where the dynamic model takes every coil's force constant `d lambda_k / dx` (V s/m) at an
+/// armature position: the lumped flux profile of a [`CoilLayout`], or a field solution's table
+/// (`crate::fem::tubular::LinkageTable`).
+pub trait ForceConstants {
+    /// `d lambda_k / dx` of every coil at armature position `x` (m), written to `out[..coils]`.
+    fn gradients(&self, x: f64, out: &mut [f64]);
+}
+
+impl ForceConstants for CoilLayout {
+    #[inline]
+    fn gradients(&self, x: f64, out: &mut [f64]) {
+        self.linkage_gradients(x, out);
+    }
+}
+
 /// `max(y, 0)^2 / 2`.
 #[inline]
 fn ramp2(y: f64) -> f64 {

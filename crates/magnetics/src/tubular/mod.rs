@@ -46,7 +46,7 @@ use crate::winding::{self, CoilWindow, TurnsSpec, Winding, WindingError};
 pub use circuit::{AtanBh, BhTable, CircuitGeometry, CircuitSolution, IronModel, MagnetMaterial};
 pub use dynamic::{DynamicOptions, Workspace};
 pub use electrical::{InductanceModel, LoadChoice, LoadRule, SinusoidalResponse};
-pub use linkage::{CoilLayout, FluxProfile};
+pub use linkage::{CoilLayout, FluxProfile, ForceConstants};
 pub use machine::{Connection, Machine, Performance};
 
 /// A damper design or excitation that cannot be evaluated.
