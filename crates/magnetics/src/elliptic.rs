@@ -158,7 +158,7 @@ pub(crate) fn fused(a: f64, b: f64, c: f64) -> f64 {
 /// fractions' denominators). Every sum but `C P + S Q` and `α X + β Y` (the c and s parts,
 /// which the plain iteration sums too) has terms of one sign, so the fractions round like the
 /// plain step; the bounds on `p` keep them inside the exponent range, where their degree grows
-/// to sixteen. About 1.5 times faster than the plain iteration on random inputs.
+/// to sixteen. About 1.3 times faster than the plain iteration on random inputs.
 #[inline(always)]
 fn cel_fraction(kc: f64, p: f64, c: f64, s: f64) -> f64 {
     let f = kc * kc;
@@ -734,9 +734,7 @@ pub fn cel_batch(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out: &mut [f64]) {
     );
     #[cfg(target_arch = "x86_64")]
     {
-        if std::arch::is_x86_feature_detected!("avx512f")
-            && std::env::var_os("HEVIS_NO512").is_none()
-        {
+        if std::arch::is_x86_feature_detected!("avx512f") {
             // SAFETY: the CPU supports AVX-512F, checked just above.
             unsafe { cel_batch_avx512(kc, p, c, s, out) };
             return;
