@@ -471,3 +471,28 @@ fn sweep_damper_fem_positions_run_the_time_domain_model_on_the_field_solution() 
         "--fem-positions 3: only the finite-element model reads it",
     );
 }
+
+/// The thesis's finite-element design point (section 2.4: 12.7 mm, 15 Hz, shorted, COMSOL):
+/// `F_max = 284.5 N`, 238 N s/m. The field solved over the stroke with saturating iron and the
+/// time-domain model on it come within 5 % (the radius r_a and the materials are documented
+/// guesses, CONVENTIONS.md); the lumped models span -14 % to +14 % (docs/damper.md).
+#[test]
+fn sweep_damper_fem_over_the_stroke_matches_the_thesis_design_point() {
+    let mut args = FEM_DAMPER.to_vec();
+    args.extend_from_slice(&[
+        "--freq-hz",
+        "15",
+        "--amp-mm",
+        "12.7",
+        "--fem-positions",
+        "9",
+    ]);
+    let out = stdout_of(&args);
+    let (force, damping) = (
+        number(&out, "force_max_N"),
+        number(&out, "damping_peak_N_s_per_m"),
+    );
+    eprintln!("F_max {force:.1} N (thesis 284.5), {damping:.1} N s/m (thesis 238)");
+    assert!((force / 284.5 - 1.0).abs() < 0.05, "{force}");
+    assert!((damping / 238.0 - 1.0).abs() < 0.05, "{damping}");
+}
