@@ -14,8 +14,10 @@
 //! form Derby and Olbert (Am. J. Phys. 78, 2010) give. Legendre's integrals are special cases,
 //! with parameter `m = k²` and complementary modulus `kc = sqrt(1 - m)`:
 //! `K(m) = cel(kc, 1, 1, 1)`, `E(m) = cel(kc, 1, 1, kc²)`, `Pi(n|m) = cel(kc, 1 - n, 1, 1)`.
-//! `E` and `Pi` are evaluated so; `K` by the plain arithmetic-geometric mean
-//! `K = π / (2 AGM(1, kc))` (Abramowitz and Stegun 17.6), which needs no division per step.
+//! `Pi` is evaluated so; `K` by the plain arithmetic-geometric mean
+//! `K = π / (2 AGM(1, kc))` (Abramowitz and Stegun 17.6), which needs no division per step,
+//! and `E` from the same mean for `m <= 0.9` (A&S 17.6.3-4) and through `cel` above, where the
+//! mean's form loses digits to cancellation.
 //!
 //! # Domain
 //! - `kc` is used through `|kc|`. For `|kc| > 1` the integral is mapped onto `1/|kc|` by the
@@ -685,11 +687,33 @@ pub fn ellip_e(m: f64) -> f64 {
 /// `E` as a function of the complementary modulus `kc = sqrt(1 - m)`.
 #[inline]
 pub fn ellip_e_kc(kc: f64) -> f64 {
+    let kc = kc.abs();
+    if within(kc, E_AGM_MIN_KC, 1.0) {
+        // Abramowitz and Stegun 17.6.3-4: E = K (1 - sum 2^(n-1) c_n²) with c_0² = m and
+        // c_(n+1) = (a_n - b_n)/2 from the same mean as K. The bracket is E/K, at least 0.4
+        // here, so its cancellation costs at most a factor 2.5 in relative error.
+        let (mut a, mut b) = (1.0f64, kc);
+        let mut sum = 0.5 * (1.0 - kc) * (1.0 + kc);
+        let mut weight = 1.0;
+        while a - b > 1e-8 * a {
+            let c = 0.5 * (a - b);
+            let mean = 0.5 * (a + b);
+            b = (a * b).sqrt();
+            a = mean;
+            sum = fused(weight, c * c, sum);
+            weight *= 2.0;
+        }
+        // The last c, (a - b)/2 ~ 1e-8 a, adds below an ulp; K's mean is (a + b)/2.
+        return FRAC_PI_2 / (0.5 * (a + b)) * (1.0 - sum);
+    }
     if kc == 0.0 {
         return 1.0;
     }
     cel(kc, 1.0, 1.0, kc * kc)
 }
+
+/// Smallest `kc` (`m <= 0.9`) for which [`ellip_e_kc`] takes the arithmetic-geometric mean.
+const E_AGM_MIN_KC: f64 = 0.316_227_766_016_837_94;
 
 /// Complete elliptic integral of the third kind `Pi(n|m)`, characteristic `n`, parameter `m`.
 ///
@@ -1010,6 +1034,24 @@ mod tests {
         let (m, mp) = (0.3, 0.7);
         let rel = ellip_e(m) * ellip_k(mp) + ellip_e(mp) * ellip_k(m) - ellip_k(m) * ellip_k(mp);
         assert!(close(rel, PI / 2.0, 2e-15));
+    }
+
+    /// E by the arithmetic-geometric mean against E through cel on both sides of the switch
+    /// (both are held to mpmath by the reference tests; this pins the seam).
+    #[test]
+    fn e_by_the_mean_joins_e_through_cel() {
+        let mut kcs: Vec<f64> = (0..=200)
+            .map(|i| E_AGM_MIN_KC + (1.0 - E_AGM_MIN_KC) * i as f64 / 200.0)
+            .collect();
+        kcs.extend([
+            E_AGM_MIN_KC,
+            E_AGM_MIN_KC * (1.0 + f64::EPSILON),
+            E_AGM_MIN_KC * (1.0 - f64::EPSILON),
+        ]);
+        for kc in kcs {
+            let through_cel = cel(kc, 1.0, 1.0, kc * kc);
+            assert!(close(ellip_e_kc(kc), through_cel, 2e-15), "kc = {kc}");
+        }
     }
 
     #[test]
