@@ -255,6 +255,15 @@ fn sweep_stack_fem_is_deterministic_across_thread_counts() {
     assert_eq!(stdout_of(&one), stdout_of(&two));
 }
 
+/// The first row of `args`'s output (whose `--columns` start with two numeric columns) is a
+/// Newton failure: no numbers, the reason in the status.
+fn newton_failure_row(args: &[&str]) {
+    let out = stdout_of(args);
+    let row = out.lines().nth(1).expect("row");
+    assert!(row.starts_with(",,"), "no numbers: {row}");
+    assert!(row.contains("did not converge"), "{row}");
+}
+
 #[test]
 fn newton_failure_is_a_failed_point_not_numbers() {
     let mut args = FEM_STACK.to_vec();
@@ -266,10 +275,7 @@ fn newton_failure_is_a_failed_point_not_numbers() {
         "--columns",
         "force_N,force0_N,status",
     ]);
-    let out = stdout_of(&args);
-    let row = out.lines().nth(1).expect("row");
-    assert!(row.starts_with(",,"), "no numbers: {row}");
-    assert!(row.contains("did not converge"), "{row}");
+    newton_failure_row(&args);
 }
 
 #[test]
@@ -403,10 +409,7 @@ fn sweep_damper_fem_is_deterministic_and_reports_failures_per_point() {
         "--columns",
         "force_max_N,cogging_N,status",
     ]);
-    let out = stdout_of(&args);
-    let row = out.lines().nth(1).expect("row");
-    assert!(row.starts_with(",,"), "no numbers: {row}");
-    assert!(row.contains("did not converge"), "{row}");
+    newton_failure_row(&args);
 }
 
 #[test]

@@ -99,35 +99,21 @@ fn cel_general(kc: f64, p: f64, c: f64, s: f64) -> f64 {
     cel_special(kc, p, c, s)
 }
 
-/// The domain of [`cel_fraction`], for the vector kernels that share its algorithm.
-pub(crate) mod fraction_bounds {
-    /// Smallest `|kc|`.
-    pub const MIN_KC: f64 = super::THREE_STEP_MIN_KC;
-    /// Smallest `|p|`.
-    pub const MIN_P: f64 = super::FRACTION_MIN_P;
-    /// Largest `|p|`.
-    pub const MAX_P: f64 = super::FRACTION_MAX_P;
-    /// Smallest `max(|c|, |s|)`.
-    pub const MIN_CS: f64 = super::FRACTION_MIN_CS;
-    /// Largest `max(|c|, |s|)`.
-    pub const MAX_CS: f64 = super::FRACTION_MAX_CS;
-}
-
 /// Smallest `|p|` [`cel_fraction`] takes. Over its four steps the characteristic's fractions
 /// and the finish's products stay between `1e-284` and `1e283` for every `kc` in
 /// `[THREE_STEP_MIN_KC, 1]` and `|p|` in range; the numerator fractions stay between `1e-87`
 /// and `1e277` times `max(|c|, |s|)` (the test `fraction_path_matches_the_landen_path` walks
 /// the corners).
-const FRACTION_MIN_P: f64 = 1e-12;
+pub(crate) const FRACTION_MIN_P: f64 = 1e-12;
 /// Largest `|p|` [`cel_fraction`] takes (see [`FRACTION_MIN_P`]).
-const FRACTION_MAX_P: f64 = 1e8;
+pub(crate) const FRACTION_MAX_P: f64 = 1e8;
 /// Smallest `max(|c|, |s|)` [`cel_fraction`] takes: below about `1e-221` a numerator fraction
 /// could be subnormal. (A NaN `c` or `s` passes this test through `max` and gives NaN, as the
 /// general path would.)
-const FRACTION_MIN_CS: f64 = 1e-200;
+pub(crate) const FRACTION_MIN_CS: f64 = 1e-200;
 /// Largest `max(|c|, |s|)` [`cel_fraction`] takes: above about `2e31` a numerator fraction
 /// could overflow.
-const FRACTION_MAX_CS: f64 = 1e30;
+pub(crate) const FRACTION_MAX_CS: f64 = 1e30;
 
 /// `a b + c`, fused where the target has FMA (one rounding, one instruction) and plain
 /// elsewhere (a software `fma` call would cost more than it saves). Either way the kernels keep
@@ -163,41 +149,61 @@ pub(crate) fn fused(a: f64, b: f64, c: f64) -> f64 {
 /// to sixteen. About 1.3 times faster than the plain iteration on random inputs.
 #[inline(always)]
 fn cel_fraction(kc: f64, p: f64, c: f64, s: f64) -> f64 {
-    let f = kc * kc;
-    let magnitude = p.abs();
-    // 0 or 1 and ±1 rather than branches: the sign of p is data, and a mispredicted branch
-    // costs more than these four fused operations.
-    let negative = if p < 0.0 { 1.0 } else { 0.0 };
-    let sign = 1.0f64.copysign(p);
-    let x = fused(negative, f, magnitude);
-    let y = fused(negative, magnitude, 1.0);
-    let alpha = fused(-negative, s, c);
-    let beta = fused(negative * c, f, sign * s);
-    let root = (x * y).sqrt();
-    let mut state = Fraction {
-        p: fused(kc, y, x),
-        q: root,
-        c: fused(alpha, x, beta * y),
-        s: (root + root) * fused(alpha, kc, beta),
-    };
-    // Bulirsch's scaled means, carried as `twice_em = 2 em` so that a step is one square root,
-    // one product and one fused update: `k = 2 sqrt(kk)`, `kk' = k em`, `em' = em + k`.
-    let mut twice_em = 2.0 + (kc + kc);
-    let mut twice_em_before = twice_em;
-    let mut half_k = 0.0;
-    let mut kk = kc;
-    for _ in 0..4 {
-        half_k = kk.sqrt();
-        kk = half_k * twice_em;
-        state.step(kk);
-        twice_em_before = twice_em;
-        twice_em = fused(4.0, half_k, twice_em);
+    let (mut state, root) = Fraction::start(kc, p, c, s);
+    let mut means = ScaledMeans::new(kc);
+    for _ in 0..FRACTION_STEPS {
+        state.step(means.advance());
     }
-    state.finish(
-        root,
-        0.5 * twice_em,
-        fused(0.5, twice_em_before, -2.0 * half_k),
-    )
+    state.finish(root, means.em(), means.gap())
+}
+
+/// Landen steps of [`cel_fraction`] after the prelude's.
+const FRACTION_STEPS: usize = 4;
+
+/// Bulirsch's scaled means of modulus `kc`, carried as `twice_em = 2 em` so that a step is one
+/// square root, one product and one fused update: `k = 2 sqrt(kk)`, `kk' = k em`,
+/// `em' = em + k`.
+#[derive(Clone, Copy)]
+struct ScaledMeans {
+    kk: f64,
+    half_k: f64,
+    twice_em: f64,
+    twice_em_before: f64,
+}
+
+impl ScaledMeans {
+    #[inline(always)]
+    fn new(kc: f64) -> Self {
+        let twice_em = 2.0 + (kc + kc);
+        ScaledMeans {
+            kk: kc,
+            half_k: 0.0,
+            twice_em,
+            twice_em_before: twice_em,
+        }
+    }
+
+    /// One step; returns the new `kk` for the lanes' step.
+    #[inline(always)]
+    fn advance(&mut self) -> f64 {
+        self.half_k = self.kk.sqrt();
+        self.kk = self.half_k * self.twice_em;
+        self.twice_em_before = self.twice_em;
+        self.twice_em = fused(4.0, self.half_k, self.twice_em);
+        self.kk
+    }
+
+    /// The arithmetic mean `em` after the last step.
+    #[inline(always)]
+    fn em(&self) -> f64 {
+        0.5 * self.twice_em
+    }
+
+    /// `g - k` of the last step, the means' remaining gap.
+    #[inline(always)]
+    fn gap(&self) -> f64 {
+        fused(0.5, self.twice_em_before, -2.0 * self.half_k)
+    }
 }
 
 /// The Landen state `pp = p/q`, `cc = c/d`, `ss = s/d` of [`cel_fraction`], where
@@ -211,6 +217,30 @@ struct Fraction {
 }
 
 impl Fraction {
+    /// The state after the first step, in closed form (see [`cel_fraction`]), and
+    /// `sqrt(X Y)`.
+    #[inline(always)]
+    fn start(kc: f64, p: f64, c: f64, s: f64) -> (Fraction, f64) {
+        let f = kc * kc;
+        let magnitude = p.abs();
+        // 0 or 1 and ±1 rather than branches: the sign of p is data, and a mispredicted
+        // branch costs more than these four fused operations.
+        let negative = if p < 0.0 { 1.0 } else { 0.0 };
+        let sign = 1.0f64.copysign(p);
+        let x = fused(negative, f, magnitude);
+        let y = fused(negative, magnitude, 1.0);
+        let alpha = fused(-negative, s, c);
+        let beta = fused(negative * c, f, sign * s);
+        let root = (x * y).sqrt();
+        let state = Fraction {
+            p: fused(kc, y, x),
+            q: root,
+            c: fused(alpha, x, beta * y),
+            s: (root + root) * fused(alpha, kc, beta),
+        };
+        (state, root)
+    }
+
     /// [`Lane::step`] on the fractions.
     #[inline(always)]
     fn step(&mut self, kk: f64) {
@@ -535,7 +565,7 @@ pub(crate) fn cel_pairs_wide<const W: usize>(
 }
 
 /// Below this modulus the iteration needs more than three steps to reach [`DELTA_MAX`].
-const THREE_STEP_MIN_KC: f64 = 0.004;
+pub(crate) const THREE_STEP_MIN_KC: f64 = 0.004;
 
 /// The iteration for `0 < kc <= 1` and finite nonzero `p`.
 ///
@@ -656,7 +686,7 @@ pub fn ellip_k(m: f64) -> f64 {
 /// no division until the end, where `cel`'s iteration divides every step (`cel(kc, 1, 1, 1)` is
 /// the same value, and takes over outside `0 < kc <= 1`). The mean is stopped once `a - b` is
 /// below `1e-8 a`: the last arithmetic mean is then within `(a - b)² / (16 a)`, far below an
-/// ulp. Each step is well conditioned, so the result keeps a few ulps; the mpmath reference
+/// ulp (see `gauss_mean`). Each step is well conditioned, so the result keeps a few ulps; the mpmath reference
 /// tests hold it to the same 2e-15 as `cel`.
 #[inline]
 pub fn ellip_k_kc(kc: f64) -> f64 {
@@ -664,13 +694,32 @@ pub fn ellip_k_kc(kc: f64) -> f64 {
     if !(kc > 0.0 && kc <= 1.0) {
         return cel(kc, 1.0, 1.0, 1.0);
     }
+    FRAC_PI_2 / gauss_mean(kc).0
+}
+
+/// Gauss's arithmetic-geometric mean `AGM(1, kc)` for `0 < kc <= 1`, and the sum
+/// `sum_(n>=1) 2^(n-1) c_n²` of its half-differences `c_n = (a_(n-1) - b_(n-1))/2`
+/// (Abramowitz and Stegun 17.6.3-4: `K = π/(2 AGM)`, `E = K (1 - m/2 - sum)`).
+///
+/// The mean is stopped once `a - b` is below `1e-8 a`: the last arithmetic mean is then within
+/// `(a - b)² / (16 a)`, far below an ulp, and so is the sum's next term. Callers that use only
+/// the mean let the compiler drop the sum.
+#[inline(always)]
+fn gauss_mean(kc: f64) -> (f64, f64) {
     let (mut a, mut b) = (1.0f64, kc);
-    while a - b > 1e-8 * a {
+    let mut sum = 0.0;
+    let mut weight = 1.0;
+    loop {
+        let c = 0.5 * (a - b);
+        sum = fused(weight, c * c, sum);
+        if a - b <= 1e-8 * a {
+            return (0.5 * (a + b), sum);
+        }
+        weight *= 2.0;
         let mean = 0.5 * (a + b);
         b = (a * b).sqrt();
         a = mean;
     }
-    core::f64::consts::FRAC_PI_2 / (0.5 * (a + b))
 }
 
 /// Complete elliptic integral of the second kind `E(m)`, parameter `m = k²` (`m <= 1`).
@@ -689,22 +738,11 @@ pub fn ellip_e(m: f64) -> f64 {
 pub fn ellip_e_kc(kc: f64) -> f64 {
     let kc = kc.abs();
     if within(kc, E_AGM_MIN_KC, 1.0) {
-        // Abramowitz and Stegun 17.6.3-4: E = K (1 - sum 2^(n-1) c_n²) with c_0² = m and
-        // c_(n+1) = (a_n - b_n)/2 from the same mean as K. The bracket is E/K, at least 0.4
+        // E = K (1 - m/2 - sum) from the same mean as K. The bracket is E/K, at least 0.4
         // here, so its cancellation costs at most a factor 2.5 in relative error.
-        let (mut a, mut b) = (1.0f64, kc);
-        let mut sum = 0.5 * (1.0 - kc) * (1.0 + kc);
-        let mut weight = 1.0;
-        while a - b > 1e-8 * a {
-            let c = 0.5 * (a - b);
-            let mean = 0.5 * (a + b);
-            b = (a * b).sqrt();
-            a = mean;
-            sum = fused(weight, c * c, sum);
-            weight *= 2.0;
-        }
-        // The last c, (a - b)/2 ~ 1e-8 a, adds below an ulp; K's mean is (a + b)/2.
-        return FRAC_PI_2 / (0.5 * (a + b)) * (1.0 - sum);
+        let (mean, sum) = gauss_mean(kc);
+        let half_m = 0.5 * (1.0 - kc) * (1.0 + kc);
+        return FRAC_PI_2 / mean * (1.0 - (half_m + sum));
     }
     if kc == 0.0 {
         return 1.0;
@@ -823,9 +861,9 @@ fn lanes(x: &[f64]) -> &[f64; BATCH_LANES] {
     x.first_chunk().expect("a chunk of BATCH_LANES")
 }
 
-/// [`cel_fraction`] on a chunk of lanes, struct-of-arrays and one operation across all lanes at
-/// a time, so that the compiler vectorizes it (the per-lane function, called in a loop, it does
-/// not). Every lane must be inside the fraction form's domain.
+/// [`cel_fraction`] on a chunk of lanes, from the same pieces, laid out so that the compiler
+/// vectorizes it (the per-lane function, called in a loop, it does not). Every lane must be
+/// inside the fraction form's domain.
 #[inline(always)]
 fn cel_fraction_chunk(
     kc: &[f64; BATCH_LANES],
@@ -834,60 +872,66 @@ fn cel_fraction_chunk(
     s: &[f64; BATCH_LANES],
     out: &mut [f64; BATCH_LANES],
 ) {
-    const W: usize = BATCH_LANES;
-    let (mut fp, mut fq, mut fc, mut fs, mut root) =
-        ([0.0; W], [0.0; W], [0.0; W], [0.0; W], [0.0; W]);
-    let mut kk = [0.0; W];
-    for i in 0..W {
+    // Struct-of-arrays, one operation across all lanes at a time: each loop vectorizes (with
+    // an array of the structs it does not: 13.5 ns a lane against 7.7).
+    let mut lanes = FractionLanes::default();
+    let mut root = [0.0; BATCH_LANES];
+    for i in 0..BATCH_LANES {
         let k = kc[i].abs();
-        let f = k * k;
-        let magnitude = p[i].abs();
-        let negative = if p[i] < 0.0 { 1.0 } else { 0.0 };
-        let sign = 1.0f64.copysign(p[i]);
-        let x = fused(negative, f, magnitude);
-        let y = fused(negative, magnitude, 1.0);
-        let alpha = fused(-negative, s[i], c[i]);
-        let beta = fused(negative * c[i], f, sign * s[i]);
-        root[i] = (x * y).sqrt();
-        fp[i] = fused(k, y, x);
-        fq[i] = root[i];
-        fc[i] = fused(alpha, x, beta * y);
-        fs[i] = (root[i] + root[i]) * fused(alpha, k, beta);
-        kk[i] = k;
+        let (state, r) = Fraction::start(k, p[i], c[i], s[i]);
+        root[i] = r;
+        lanes.set(i, state, ScaledMeans::new(k));
     }
-    let mut twice_em = [0.0; W];
-    for i in 0..W {
-        twice_em[i] = 2.0 + (kk[i] + kk[i]);
-    }
-    let mut twice_em_before = twice_em;
-    let mut half_k = [0.0; W];
-    for _ in 0..4 {
-        for i in 0..W {
-            half_k[i] = kk[i].sqrt();
-            kk[i] = half_k[i] * twice_em[i];
-            let kq = kk[i] * fq[i];
-            let twice = fused(fs[i], fp[i], fc[i] * kq);
-            let (p0, q0, c0) = (fp[i], fq[i], fc[i]);
-            fp[i] = fused(p0, p0, kq * q0);
-            fq[i] = p0 * q0;
-            fc[i] = fused(c0, p0, fs[i] * q0);
-            fs[i] = twice + twice;
-            twice_em_before[i] = twice_em[i];
-            twice_em[i] = fused(4.0, half_k[i], twice_em[i]);
+    for _ in 0..FRACTION_STEPS {
+        for i in 0..BATCH_LANES {
+            let (mut state, mut means) = lanes.get(i);
+            state.step(means.advance());
+            lanes.set(i, state, means);
         }
     }
-    for i in 0..W {
-        let state = Fraction {
-            p: fp[i],
-            q: fq[i],
-            c: fc[i],
-            s: fs[i],
-        };
-        out[i] = state.finish(
-            root[i],
-            0.5 * twice_em[i],
-            fused(0.5, twice_em_before[i], -2.0 * half_k[i]),
-        );
+    for i in 0..BATCH_LANES {
+        let (state, means) = lanes.get(i);
+        out[i] = state.finish(root[i], means.em(), means.gap());
+    }
+}
+
+/// A chunk's [`Fraction`] and [`ScaledMeans`], field by field across the lanes.
+#[derive(Default)]
+struct FractionLanes {
+    p: [f64; BATCH_LANES],
+    q: [f64; BATCH_LANES],
+    c: [f64; BATCH_LANES],
+    s: [f64; BATCH_LANES],
+    kk: [f64; BATCH_LANES],
+    half_k: [f64; BATCH_LANES],
+    twice_em: [f64; BATCH_LANES],
+    twice_em_before: [f64; BATCH_LANES],
+}
+
+impl FractionLanes {
+    #[inline(always)]
+    fn get(&self, i: usize) -> (Fraction, ScaledMeans) {
+        (
+            Fraction {
+                p: self.p[i],
+                q: self.q[i],
+                c: self.c[i],
+                s: self.s[i],
+            },
+            ScaledMeans {
+                kk: self.kk[i],
+                half_k: self.half_k[i],
+                twice_em: self.twice_em[i],
+                twice_em_before: self.twice_em_before[i],
+            },
+        )
+    }
+
+    #[inline(always)]
+    fn set(&mut self, i: usize, state: Fraction, means: ScaledMeans) {
+        (self.p[i], self.q[i], self.c[i], self.s[i]) = (state.p, state.q, state.c, state.s);
+        (self.kk[i], self.half_k[i], self.twice_em[i]) = (means.kk, means.half_k, means.twice_em);
+        self.twice_em_before[i] = means.twice_em_before;
     }
 }
 

@@ -135,7 +135,9 @@ pub(crate) unsafe fn cel_chunks(
 #[inline]
 #[target_feature(enable = "avx512f")]
 fn fraction_domain(kc: __m512d, p: __m512d, c: __m512d, s: __m512d) -> __mmask8 {
-    use crate::elliptic::fraction_bounds as bounds;
+    use crate::elliptic::{
+        FRACTION_MAX_CS, FRACTION_MAX_P, FRACTION_MIN_CS, FRACTION_MIN_P, THREE_STEP_MIN_KC,
+    };
     let within = |x: __m512d, lo: f64, hi: f64| {
         _mm512_cmp_pd_mask::<_CMP_GE_OQ>(x, _mm512_set1_pd(lo))
             & _mm512_cmp_pd_mask::<_CMP_LE_OQ>(x, _mm512_set1_pd(hi))
@@ -143,9 +145,9 @@ fn fraction_domain(kc: __m512d, p: __m512d, c: __m512d, s: __m512d) -> __mmask8 
     let cs = _mm512_max_pd(_mm512_abs_pd(c), _mm512_abs_pd(s));
     // max_pd returns its second operand when either is NaN: test both for NaN as well.
     let ordered = _mm512_cmp_pd_mask::<_CMP_ORD_Q>(c, s);
-    within(_mm512_abs_pd(kc), bounds::MIN_KC, 1.0)
-        & within(_mm512_abs_pd(p), bounds::MIN_P, bounds::MAX_P)
-        & within(cs, bounds::MIN_CS, bounds::MAX_CS)
+    within(_mm512_abs_pd(kc), THREE_STEP_MIN_KC, 1.0)
+        & within(_mm512_abs_pd(p), FRACTION_MIN_P, FRACTION_MAX_P)
+        & within(cs, FRACTION_MIN_CS, FRACTION_MAX_CS)
         & ordered
 }
 

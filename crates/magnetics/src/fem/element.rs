@@ -40,6 +40,19 @@ pub struct Point {
     pub curl: [[f64; 2]; 6],
 }
 
+impl Point {
+    /// `B = curl(A_phi)` here, `(B_r, B_z)`, from the element's first `n` nodal values `a`.
+    #[inline]
+    pub fn curl_of(&self, a: &[f64], n: usize) -> [f64; 2] {
+        let mut b = [0.0; 2];
+        for k in 0..n {
+            b[0] += a[k] * self.curl[k][0];
+            b[1] += a[k] * self.curl[k][1];
+        }
+        b
+    }
+}
+
 /// Quadrature rules shared by all elements.
 #[derive(Clone, Copy, Debug)]
 pub struct Rules {

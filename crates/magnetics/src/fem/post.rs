@@ -116,11 +116,7 @@ impl FemModel {
             };
             let count = self.rules.points(&self.mesh, e, &mut points);
             for p in &points[..count] {
-                let mut b = [0.0; 2];
-                for k in 0..n {
-                    b[0] += a[k] * p.curl[k][0];
-                    b[1] += a[k] * p.curl[k][1];
-                }
+                let b = p.curl_of(&a, n);
                 let w = match curve {
                     Some(c) => c.energy(b[0].hypot(b[1])),
                     None => 0.5 * nu * (b[0] * b[0] + (b[1] - brem) * (b[1] - brem)),
@@ -158,11 +154,7 @@ impl FemModel {
             let a = self.local_values(solution, e);
             let count = self.rules.points(&self.mesh, e, &mut points);
             for p in &points[..count] {
-                let mut b = [0.0; 2];
-                for k in 0..n {
-                    b[0] += a[k] * p.curl[k][0];
-                    b[1] += a[k] * p.curl[k][1];
-                }
+                let b = p.curl_of(&a, n);
                 largest = largest.max(b[0].hypot(b[1]));
             }
         }
