@@ -14,9 +14,12 @@
 //! - [`hydraulics`]: the twin-tube hydraulic damper (thesis section 2.3) and the pneumatic
 //!   spring (section 5.3), with the stiff integrators they need;
 //! - [`dynamics`]: the hybrid damper assembled (eq 1.1) and the active n-stack isolator under
-//!   control (eqs 1.2-1.4, sections 5.3-5.4).
+//!   control (eqs 1.2-1.4, sections 5.3-5.4);
+//! - [`codesign`]: the tubular damper in the quarter car, eq 4.1's constants and the masses
+//!   from the damper's geometry and winding.
 #![deny(missing_docs)]
 
+pub use hevis_codesign as codesign;
 pub use hevis_dynamics as dynamics;
 pub use hevis_hydraulics as hydraulics;
 pub use hevis_magnetics as magnetics;

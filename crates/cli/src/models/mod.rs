@@ -11,6 +11,7 @@ pub fn all() -> Vec<Box<dyn Model>> {
         model(hevis_suspension::table::SuspensionStudy),
         model(hevis_suspension::table::BodeStudy),
         model(hevis_dynamics::table::IsolatorStudy),
+        model(hevis_codesign::CodesignStudy),
     ]
 }
 
