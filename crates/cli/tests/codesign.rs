@@ -24,8 +24,22 @@ fn first_row(text: &str) -> HashMap<String, String> {
 fn no_mass_gives_sweep_suspensions_cells() {
     for design in [
         &["--connection", "standard"][..],
-        &["--connection", "delta", "--offset-mm", "3", "--kv-amp-mm", "6"][..],
-        &["--connection", "star", "--scale", "1.3", "--preset", "thesis-table-4-1"][..],
+        &[
+            "--connection",
+            "delta",
+            "--offset-mm",
+            "3",
+            "--kv-amp-mm",
+            "6",
+        ][..],
+        &[
+            "--connection",
+            "star",
+            "--scale",
+            "1.3",
+            "--preset",
+            "thesis-table-4-1",
+        ][..],
     ] {
         let car = [
             "--ks", "13684.9", "--cs", "154.9", "--ms", "350", "--mu", "45", "--kt", "190000",

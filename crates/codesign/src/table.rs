@@ -19,8 +19,12 @@ use hevis_magnetics::tubular::{
     Connection, Excitation, InductanceModel, MagnetMaterial, TubularDamper, PROTOTYPE_FILL_FACTOR,
 };
 use hevis_magnetics::winding::{TurnsSpec, MAX_FILL_FACTOR};
-use hevis_model::{Domain, InputSpecs, Inputs, ModelOption, OptionRole, Outputs, Status, Study};
+use hevis_model::{
+    format_float, Domain, InputSpecs, Inputs, ModelOption, Objective, OptimizeDefaults, OptionRole,
+    Outputs, Status, Study,
+};
 use hevis_suspension::params::{Band, Conditions, QuarterCar, Road};
+use hevis_suspension::problem::{THESIS_LOWER, THESIS_UPPER};
 use hevis_suspension::table::{expand_band, expand_preset, RoadChoice};
 
 use crate::design::{CoDesign, CodesignOutcome, THESIS_STROKE};
@@ -550,6 +554,20 @@ pub const OPTIONS: &[ModelOption] = &[
     },
 ];
 
+/// `hevis optimize codesign`'s search where the user fixes nothing: the spring and the
+/// hydraulic damping over the thesis's bounds (eq 4.18's `k_s`, `c_s`), the load ratio over two
+/// decades around the thesis's 0.3 (searched in log space), and the machine's proportion, pitch,
+/// size and wire around the prototype (`tau_m/tau_i` 3, `tau` 25.4 mm, AWG 28, scale 1). Scale
+/// 1.5 is the largest damper that keeps the conductor tube inside the thesis's 76.2 mm
+/// envelope for the whole damper (the prototype's tube is 50.8 mm).
+pub const DEFAULT_SEARCH: [(&str, &str); 5] = [
+    ("rl_ratio", "log:0.05:5:2"),
+    ("tau_m_over_tau_i", "lin:0.5:5:2"),
+    ("tau_mm", "lin:12.7:38.1:2"),
+    ("scale", "lin:0.75:1.5:2"),
+    ("awg", "lin:22:34:2"),
+];
+
 /// The co-design model (`hevis sweep codesign`).
 #[derive(Clone, Copy, Debug, Default)]
 pub struct CodesignStudy;
@@ -568,6 +586,29 @@ impl Study for CodesignStudy {
 
     fn options(&self) -> &[ModelOption] {
         OPTIONS
+    }
+
+    /// Chapter 4's objectives (ride comfort and road holding down, harvested power up) over
+    /// [`DEFAULT_SEARCH`], with the hypervolume reference of `hevis optimize suspension`.
+    fn optimization(&self) -> OptimizeDefaults {
+        let thesis = |k: usize| {
+            format!(
+                "lin:{}:{}:2",
+                format_float(THESIS_LOWER[k]),
+                format_float(THESIS_UPPER[k])
+            )
+        };
+        let mut search: InputSpecs = vec![("ks", thesis(0)), ("cs", thesis(1))];
+        search.extend(DEFAULT_SEARCH.iter().map(|&(k, v)| (k, v.to_string())));
+        OptimizeDefaults {
+            objectives: vec![
+                Objective::minimize("ride_comfort"),
+                Objective::minimize("road_holding"),
+                Objective::maximize("power_W"),
+            ],
+            search,
+            hypervolume_reference: vec![2.0, 0.4, 0.0],
+        }
     }
 
     fn check(&self, x: &CodesignInputs, flags: &CodesignInputsFlags) -> Result<(), String> {
