@@ -32,6 +32,14 @@ fn optimise(c: &mut Criterion) {
             ..OptimizeRequest::default()
         },
     );
+    let codesign = plan(
+        model(hevis::codesign::CodesignStudy),
+        OptimizeRequest {
+            population: 100,
+            generations: 200,
+            ..OptimizeRequest::default()
+        },
+    );
     let stack = plan(
         model(hevis::magnetics::stack::StackStudy::new()),
         OptimizeRequest {
@@ -48,6 +56,7 @@ fn optimise(c: &mut Criterion) {
     group.bench_function("suspension_100x200", |b| {
         b.iter(|| run(black_box(&suspension)))
     });
+    group.bench_function("codesign_100x200", |b| b.iter(|| run(black_box(&codesign))));
     group.bench_function("stack_100x100", |b| b.iter(|| run(black_box(&stack))));
     group.finish();
 }

@@ -132,7 +132,10 @@ fn bad_input_is_one_line() {
         (&["--iron", "atan", "--mu-iron", "1"][..], "--mu-iron"),
         (&["--stroke-mm", "-1"][..], "stroke_mm"),
         (&["--kv-amp-mm", "-2"][..], "kv_amp_mm"),
-        (&["--heat-transfer-w-per-m2-k", "0"][..], "heat_transfer"),
+        (
+            &["--heat-transfer-W-per-m2-K", "0"][..],
+            "heat_transfer_W_per_m2_K must be > 0",
+        ),
         (&["--preset", "nope"][..], "thesis-table-4-1"),
     ] {
         let mut all = vec!["sweep", "codesign", "-o", "-"];

@@ -132,6 +132,33 @@ fn front_rows_are_what_sweep_gives_for_their_inputs() {
         let ratio = number(&header, row, "tau_m_over_tau_i");
         assert!((1.0..=6.0).contains(&ratio));
     }
+    // The co-design with its defaults (chapter 4's objectives over the car and the machine),
+    // whole coil counts searched, and limits on the damper's mass and heat.
+    let codesign = stdout_of(&[
+        "optimize",
+        "codesign",
+        "--coils-per-phase",
+        "lin:2:8:2",
+        "--constraint",
+        "damper_mass_kg<=2",
+        "--constraint",
+        "temperature_rise_K<=100",
+        "--population",
+        "16",
+        "--generations",
+        "6",
+        "-q",
+    ]);
+    reevaluates_through_sweep("codesign", &codesign, 4);
+    let (header, rows) = csv(&codesign);
+    for row in rows
+        .iter()
+        .filter(|r| r[column(&header, "violation")] == "0.0")
+    {
+        assert!(number(&header, row, "damper_mass_kg") <= 2.0);
+        assert!(number(&header, row, "temperature_rise_K") <= 100.0);
+        assert_eq!(number(&header, row, "coils_per_phase").fract(), 0.0);
+    }
 }
 
 /// The stack example's flags: maximise the force variation per kilogram, minimise the mass,
