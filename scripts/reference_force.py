@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Reference table for the axial force between coaxial magnets and coils (issue 2).
+"""Reference table for the axial force between coaxial magnets and coils.
 
 Writes ``tests/data/force_pairs.csv`` with columns
 ``case,kind1,ri1,ro1,h1,z1,j1,kind2,ri2,ro2,h2,z2,j2,force_N,dipole_N,region,scale_N``.
