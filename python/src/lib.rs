@@ -5,13 +5,17 @@
 //! - [`arrays`]: what the kernels accept (anything numpy makes real numbers of, as float64);
 //! - [`broadcast`]: numpy broadcasting and chunked evaluation with NaN diagnostics;
 //! - [`kernels`]: `cel`, `ellipk`, `ellipe`, `ellippi`, `cylinder_field`;
-//! - [`bodies`]: `Magnet`, `Coil`, `field`, `force`.
+//! - [`bodies`]: `Magnet`, `Coil`, `field`, `force`;
+//! - [`models`]: `models`, and each model's table for `inputs`, `outputs`, `describe`;
+//! - [`runs`]: `sweep` and `optimize` through the sweep and optimisation engines.
 #![deny(missing_docs)]
 
 pub mod arrays;
 pub mod bodies;
 pub mod broadcast;
 pub mod kernels;
+pub mod models;
+pub mod runs;
 
 use pyo3::prelude::*;
 
@@ -28,6 +32,10 @@ fn _hevis(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<bodies::Coil>()?;
     m.add_function(wrap_pyfunction!(bodies::field, m)?)?;
     m.add_function(wrap_pyfunction!(bodies::force, m)?)?;
+    m.add_function(wrap_pyfunction!(models::models, m)?)?;
+    m.add_function(wrap_pyfunction!(models::_describe, m)?)?;
+    m.add_function(wrap_pyfunction!(runs::_sweep, m)?)?;
+    m.add_function(wrap_pyfunction!(runs::_optimize, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

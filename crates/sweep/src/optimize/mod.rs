@@ -30,4 +30,4 @@ pub mod run;
 
 pub use plan::{Constraint, Decision, OptimizePlan, OptimizeRequest, Selection, Variable};
 pub use problem::ModelProblem;
-pub use run::{run, OptimizeDestination, OptimizeOptions, OptimizeOutcome};
+pub use run::{run, solve, OptimizeDestination, OptimizeOptions, OptimizeOutcome, Solved};

@@ -11,6 +11,7 @@ use super::checkpoint;
 use super::plan::{OptimizePlan, Selection};
 use super::problem::ModelProblem;
 use crate::error::{Result, SweepError};
+use crate::sink::columns::interrupted;
 use crate::sink::csv::{CsvEncoder, CsvWriter};
 use crate::sink::mcap::{McapEncoder, McapWriter, NANOS_PER_INDEX};
 use crate::sink::series::{mcap_to_stdout, Field, Table};
@@ -23,6 +24,7 @@ use rayon::prelude::*;
 use std::collections::{BTreeMap, HashSet};
 use std::io::Write;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 /// The columns an optimisation adds after the model's.
@@ -90,12 +92,31 @@ pub struct OptimizeOutcome {
     pub reference: Option<Vec<f64>>,
 }
 
-/// Runs `plan`; the summary goes to `err`.
-pub fn run(
+/// A solved plan: the chosen designs re-evaluated, before anything is written.
+pub struct Solved {
+    /// The designs, one row each: the model's inputs and outputs, then `rank`, `crowding`,
+    /// `violation` ([`EXTRA_COLUMNS`]), in writing order.
+    pub designs: Block,
+    /// `(generation, evaluations, hypervolume)` after every generation.
+    pub history: Vec<[f64; 3]>,
+    /// What the run came to.
+    pub outcome: OptimizeOutcome,
+    /// The worker threads used.
+    pub threads: usize,
+    /// Seconds spent in NSGA-II.
+    pub seconds: f64,
+    /// The generation a resumed run started from.
+    pub resumed_at: Option<usize>,
+}
+
+/// Runs NSGA-II on `plan` (checkpointing and resuming as `options` say; their destination and
+/// format are not looked at) and re-evaluates the chosen designs. Setting `stop` ends the run
+/// between generations with [`crate::sink::columns::interrupted`].
+pub fn solve(
     plan: &OptimizePlan,
     options: &OptimizeOptions,
-    err: &mut (dyn Write + Send),
-) -> Result<OptimizeOutcome> {
+    stop: Option<&AtomicBool>,
+) -> Result<Solved> {
     let threads = match options.threads {
         Some(0) => {
             return Err(SweepError::Request(
@@ -112,13 +133,6 @@ pub fn run(
             "--checkpoint-every 0: must be at least 1".to_string(),
         ));
     }
-    let format = match &options.destination {
-        OptimizeDestination::File(path) => Format::resolve(options.format.as_deref(), Some(path))?,
-        OptimizeDestination::Stdout => match Format::resolve(options.format.as_deref(), None)? {
-            Format::Csv => Format::Csv,
-            _ => return Err(mcap_to_stdout()),
-        },
-    };
     let resumed = match &options.resume {
         Some(path) => Some(checkpoint::read(path, plan)?),
         None => None,
@@ -137,6 +151,9 @@ pub fn run(
         }
         .map_err(optimize_error)?;
         while !nsga.is_done() {
+            if stop.is_some_and(|s| s.load(Ordering::Relaxed)) {
+                return Err(interrupted());
+            }
             nsga.step().map_err(optimize_error)?;
             if let Some(path) = &options.checkpoint {
                 if nsga.generation() % options.checkpoint_every == 0 || nsga.is_done() {
@@ -170,6 +187,37 @@ pub fn run(
             .as_ref()
             .map(|r| plan.reference_in_columns(r)),
     };
+    Ok(Solved {
+        designs,
+        history,
+        outcome,
+        threads,
+        seconds,
+        resumed_at,
+    })
+}
+
+/// Runs `plan`; the summary goes to `err`.
+pub fn run(
+    plan: &OptimizePlan,
+    options: &OptimizeOptions,
+    err: &mut (dyn Write + Send),
+) -> Result<OptimizeOutcome> {
+    let format = match &options.destination {
+        OptimizeDestination::File(path) => Format::resolve(options.format.as_deref(), Some(path))?,
+        OptimizeDestination::Stdout => match Format::resolve(options.format.as_deref(), None)? {
+            Format::Csv => Format::Csv,
+            _ => return Err(mcap_to_stdout()),
+        },
+    };
+    let Solved {
+        designs,
+        history,
+        outcome,
+        threads,
+        seconds,
+        resumed_at,
+    } = solve(plan, options, None)?;
     match (&options.destination, format) {
         (OptimizeDestination::File(path), Format::Mcap) => {
             write_mcap(path, plan, &designs, &history, &outcome)?
@@ -342,16 +390,8 @@ fn join(values: &[f64]) -> String {
         .join(",")
 }
 
-fn write_mcap(
-    path: &Path,
-    plan: &OptimizePlan,
-    designs: &Block,
-    history: &[[f64; 3]],
-    outcome: &OptimizeOutcome,
-) -> Result<()> {
-    let model = plan.model.as_ref();
-    let name = model.name();
-    let encoder = McapEncoder::new(plan.layout.clone().with_extras(&EXTRA_COLUMNS));
+/// The run's settings, as the `hevis` metadata record of its MCAP file holds them.
+pub fn metadata(plan: &OptimizePlan, outcome: &OptimizeOutcome) -> BTreeMap<String, String> {
     let objectives: Vec<String> = plan
         .objectives
         .iter()
@@ -366,7 +406,7 @@ fn write_mcap(
             )
         })
         .collect();
-    let metadata = BTreeMap::from([
+    BTreeMap::from([
         (
             "hevis_version".to_string(),
             env!("CARGO_PKG_VERSION").to_string(),
@@ -393,7 +433,20 @@ fn write_mcap(
             "generations".to_string(),
             plan.config.generations.to_string(),
         ),
-    ]);
+    ])
+}
+
+fn write_mcap(
+    path: &Path,
+    plan: &OptimizePlan,
+    designs: &Block,
+    history: &[[f64; 3]],
+    outcome: &OptimizeOutcome,
+) -> Result<()> {
+    let model = plan.model.as_ref();
+    let name = model.name();
+    let encoder = McapEncoder::new(plan.layout.clone().with_extras(&EXTRA_COLUMNS));
+    let metadata = metadata(plan, outcome);
     let mut writer = McapWriter::with_metadata(
         AtomicFile::create(path)?,
         &format!("/hevis/optimize/{name}/front"),

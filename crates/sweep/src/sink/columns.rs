@@ -2,7 +2,8 @@
 //! package's `hevis.sweep`) and for Rust callers that want the table without a file.
 //!
 //! A number column holds the very doubles the CSV sink formats (an empty cell is NaN, so a CSV
-//! read back with a correctly rounding parser gives the same bits); a text column (a choice input,
+//! read back with a correctly rounding parser gives the same bits; a driver's extra column, such
+//! as an optimiser's rank, holds its counts as whole doubles); a text column (a choice input,
 //! the status) holds one code per row into its list of distinct texts, in order of first
 //! appearance for the status and in the choice's own order for a choice. Blocks are encoded in
 //! parallel like every sink's and appended in index order, so the columns do not depend on the
@@ -77,7 +78,7 @@ impl Columns {
                     codes: Vec::with_capacity(rows),
                     texts: names.iter().map(|n| n.to_string()).collect(),
                 },
-                Source::Input(_, InputKind::Number(_)) | Source::Output(_) => {
+                Source::Input(_, InputKind::Number(_)) | Source::Output(_) | Source::Extra(_) => {
                     Column::Numbers(Vec::with_capacity(rows))
                 }
                 Source::Status => Column::Text {
@@ -137,7 +138,7 @@ impl Encoder for ColumnEncoder {
     type Encoded = Vec<Chunk>;
 
     fn encode(&self, block: &Block) -> Vec<Chunk> {
-        let width = self.layout.inputs + self.layout.outputs;
+        let width = self.layout.width();
         let rows = block.rows();
         let column =
             |k: usize| -> Vec<f64> { (0..rows).map(|r| block.values[r * width + k]).collect() };
@@ -150,6 +151,9 @@ impl Encoder for ColumnEncoder {
                     Chunk::Choice(column(i).into_iter().map(|v| v as u32).collect())
                 }
                 Source::Output(j) => Chunk::Numbers(column(self.layout.inputs + j)),
+                Source::Extra(k) => {
+                    Chunk::Numbers(column(self.layout.inputs + self.layout.outputs + k))
+                }
                 Source::Status => {
                     let mut texts: Vec<String> = Vec::new();
                     let codes = block
@@ -254,6 +258,24 @@ impl BlockWriter<Vec<Chunk>> for ColumnWriter {
     }
 }
 
+/// One block of rows (an optimiser's chosen designs) as columns of `layout`.
+pub fn of_block(layout: &Layout, block: &Block) -> Result<Columns> {
+    let (writer, table) = ColumnWriter::new(layout, block.rows());
+    let mut writer = Box::new(writer);
+    writer.write(ColumnEncoder::new(layout.clone()).encode(block))?;
+    drop(writer);
+    owned(table)
+}
+
+/// The table once its writer is gone.
+fn owned(table: Arc<Mutex<Columns>>) -> Result<Columns> {
+    let poisoned = || SweepError::Format("a column table's lock was poisoned".to_string());
+    match Arc::try_unwrap(table) {
+        Ok(mutex) => mutex.into_inner().map_err(|_| poisoned()),
+        Err(shared) => Ok(shared.lock().map_err(|_| poisoned())?.clone()),
+    }
+}
+
 /// A run's table in memory, with the model's summary of it.
 #[derive(Clone, Debug)]
 pub struct Collected {
@@ -283,12 +305,8 @@ pub fn collect(run: &Run, layout: &Layout, stop: Option<Arc<AtomicBool>>) -> Res
             .as_mut()
             .map(|s| s.as_mut() as &mut dyn hevis_model::Observer),
     )?;
-    let poisoned = || SweepError::Format("a column table's lock was poisoned".to_string());
     // The engine has dropped the writer, so the table is ours alone.
-    let columns = match Arc::try_unwrap(table) {
-        Ok(mutex) => mutex.into_inner().map_err(|_| poisoned())?,
-        Err(shared) => shared.lock().map_err(|_| poisoned())?.clone(),
-    };
+    let columns = owned(table)?;
     Ok(Collected {
         columns,
         summary: summary.map(|s| s.report()),
