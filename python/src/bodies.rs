@@ -7,13 +7,12 @@
 
 use crate::arrays::real_array;
 use crate::broadcast::{broadcast, map};
+use crate::kernels::array;
 use hevis_magnetics::field::body_field;
 use hevis_magnetics::force::{axial_force, DEFAULT_COIL_ORDER};
 use hevis_magnetics::quadrature::GaussLegendre;
 use hevis_magnetics::{Body, Coil as CoilBody, Magnet as MagnetBody};
 use hevis_model::format_float;
-use numpy::ndarray::{ArrayD, IxDyn};
-use numpy::{PyArray, PyArrayDyn};
 use pyo3::exceptions::{PyTypeError, PyValueError};
 use pyo3::prelude::*;
 
@@ -91,7 +90,7 @@ impl Magnet {
         r: &Bound<'py, PyAny>,
         z: &Bound<'py, PyAny>,
         order: usize,
-    ) -> PyResult<(Bound<'py, PyArrayDyn<f64>>, Bound<'py, PyArrayDyn<f64>>)> {
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
         field_at(py, Body::Magnet(self.body), r, z, order)
     }
 
@@ -186,7 +185,7 @@ impl Coil {
         r: &Bound<'py, PyAny>,
         z: &Bound<'py, PyAny>,
         order: usize,
-    ) -> PyResult<(Bound<'py, PyArrayDyn<f64>>, Bound<'py, PyArrayDyn<f64>>)> {
+    ) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
         field_at(py, Body::Coil(self.body), r, z, order)
     }
 
@@ -236,7 +235,7 @@ fn field_at<'py>(
     r: &Bound<'py, PyAny>,
     z: &Bound<'py, PyAny>,
     order: usize,
-) -> PyResult<(Bound<'py, PyArrayDyn<f64>>, Bound<'py, PyArrayDyn<f64>>)> {
+) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
     let func = "hevis.field";
     let rule = rule(func, order)?;
     let (r, z) = (real_array(func, "r", r)?, real_array(func, "z", z)?);
@@ -265,12 +264,7 @@ fn field_at<'py>(
     });
     let [br, bz] = result.map_err(PyValueError::new_err)?;
     let shape = args.shape.clone();
-    let array = |values: Vec<f64>| {
-        let values = ArrayD::from_shape_vec(IxDyn(&shape), values)
-            .expect("one value per point of the broadcast shape");
-        PyArray::from_owned_array(py, values)
-    };
-    Ok((array(br), array(bz)))
+    Ok((array(py, &shape, br)?, array(py, &shape, bz)?))
 }
 
 /// `(B_r, B_z)` of `body` at radii `r` and heights `z` (m, broadcast).
@@ -282,7 +276,7 @@ pub fn field<'py>(
     r: &Bound<'py, PyAny>,
     z: &Bound<'py, PyAny>,
     order: usize,
-) -> PyResult<(Bound<'py, PyArrayDyn<f64>>, Bound<'py, PyArrayDyn<f64>>)> {
+) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
     let body = body_of("hevis.field", "body", body)?;
     field_at(py, body, r, z, order)
 }

@@ -99,6 +99,11 @@ impl Args<'_> {
         self.shape.iter().product()
     }
 
+    /// Whether there are no points (a zero-length axis).
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
     /// The value of argument `k` at flat index `i`.
     pub fn value(&self, k: usize, i: usize) -> f64 {
         match &self.args[k] {

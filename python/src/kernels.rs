@@ -14,9 +14,10 @@ use hevis_magnetics::elliptic::{cel_batch, ellip_e, ellip_k, ellip_pi};
 use hevis_magnetics::field as magnetics_field;
 use hevis_model::format_float;
 use numpy::ndarray::{ArrayD, IxDyn};
-use numpy::{PyArray, PyArrayDyn, PyReadonlyArrayDyn};
+use numpy::{PyArray, PyReadonlyArrayDyn};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
+use pyo3::types::PyTuple;
 
 /// A rule an argument must satisfy for the kernel to have a value.
 pub struct Check {
@@ -87,10 +88,21 @@ fn check_constants(func: &str, args: &Args, checks: &[Check]) -> Result<(), Stri
     Ok(())
 }
 
-fn array<'py>(py: Python<'py>, shape: &[usize], values: Vec<f64>) -> Bound<'py, PyArrayDyn<f64>> {
+/// `values` as an array of `shape`, or as a numpy float64 scalar when the shape is `()` (every
+/// argument a scalar), as numpy's own functions return.
+pub fn array<'py>(
+    py: Python<'py>,
+    shape: &[usize],
+    values: Vec<f64>,
+) -> PyResult<Bound<'py, PyAny>> {
     let array = ArrayD::from_shape_vec(IxDyn(shape), values)
-        .expect("one value per point of the broadcast shape");
-    PyArray::from_owned_array(py, array)
+        .map_err(|e| PyValueError::new_err(format!("internal: a result of the wrong size: {e}")))?;
+    let array = PyArray::from_owned_array(py, array).into_any();
+    if shape.is_empty() {
+        array.get_item(PyTuple::empty(py))
+    } else {
+        Ok(array)
+    }
 }
 
 /// The arguments as float64 arrays, named.
@@ -114,14 +126,20 @@ fn evaluate<'py, const N_IN: usize, const N_OUT: usize>(
     named: &[(&'static str, PyReadonlyArrayDyn<'py, f64>); N_IN],
     checks: &[Check],
     kernel: impl Fn([&[f64]; N_IN], [&mut [f64]; N_OUT]) + Send + Sync,
-) -> PyResult<[Bound<'py, PyArrayDyn<f64>>; N_OUT]> {
+) -> PyResult<[Bound<'py, PyAny>; N_OUT]> {
     let views = named.iter().map(|(n, a)| (*n, a.as_array())).collect();
     let mut args = broadcast(func, views).map_err(PyValueError::new_err)?;
     check_constants(func, &args, checks).map_err(PyValueError::new_err)?;
     let result = py.detach(|| map(&mut args, kernel).map_err(|i| diagnose(func, &args, i, checks)));
     let outs = result.map_err(PyValueError::new_err)?;
     let shape = args.shape.clone();
-    Ok(outs.map(|values| array(py, &shape, values)))
+    let mut arrays = Vec::with_capacity(N_OUT);
+    for values in outs {
+        arrays.push(array(py, &shape, values)?);
+    }
+    Ok(arrays
+        .try_into()
+        .unwrap_or_else(|_| unreachable!("one array per output")))
 }
 
 /// `cel(kc, p, c, s)`, Bulirsch's complete elliptic integral, element by element.
@@ -132,7 +150,7 @@ pub fn cel<'py>(
     p: &Bound<'py, PyAny>,
     c: &Bound<'py, PyAny>,
     s: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+) -> PyResult<Bound<'py, PyAny>> {
     let checks = [
         Check {
             arg: 2,
@@ -161,10 +179,7 @@ const M_AT_MOST_ONE: Check = Check {
 
 /// `K(m)`, element by element.
 #[pyfunction]
-pub fn ellipk<'py>(
-    py: Python<'py>,
-    m: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+pub fn ellipk<'py>(py: Python<'py>, m: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     let func = "hevis.ellipk";
     let args = real_arrays(func, [("m", m)])?;
     let [out] = evaluate(py, func, &args, &[M_AT_MOST_ONE], |[m], [out]| {
@@ -177,10 +192,7 @@ pub fn ellipk<'py>(
 
 /// `E(m)`, element by element.
 #[pyfunction]
-pub fn ellipe<'py>(
-    py: Python<'py>,
-    m: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+pub fn ellipe<'py>(py: Python<'py>, m: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
     let func = "hevis.ellipe";
     let args = real_arrays(func, [("m", m)])?;
     let [out] = evaluate(py, func, &args, &[M_AT_MOST_ONE], |[m], [out]| {
@@ -197,7 +209,7 @@ pub fn ellippi<'py>(
     py: Python<'py>,
     n: &Bound<'py, PyAny>,
     m: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+) -> PyResult<Bound<'py, PyAny>> {
     let checks = [Check {
         arg: 1,
         ..M_AT_MOST_ONE
@@ -221,7 +233,7 @@ pub fn cylinder_field<'py>(
     polarization: &Bound<'py, PyAny>,
     r: &Bound<'py, PyAny>,
     z: &Bound<'py, PyAny>,
-) -> PyResult<(Bound<'py, PyArrayDyn<f64>>, Bound<'py, PyArrayDyn<f64>>)> {
+) -> PyResult<(Bound<'py, PyAny>, Bound<'py, PyAny>)> {
     let checks = [
         Check {
             arg: 0,

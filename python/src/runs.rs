@@ -25,6 +25,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::collections::BTreeMap;
 use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::mpsc::{self, RecvTimeoutError};
 use std::sync::Arc;
 use std::time::Duration;
 
@@ -55,9 +56,17 @@ fn interruptible<T: Send>(
     let mut raised: Option<PyErr> = None;
     let result = py.detach(|| {
         std::thread::scope(|scope| {
-            let worker = scope.spawn(job);
-            while !worker.is_finished() {
-                std::thread::sleep(Duration::from_millis(50));
+            // The worker says when it is done, so a short run returns at once rather than at
+            // the next 50 ms tick.
+            let (done, finished) = mpsc::channel::<()>();
+            let worker = scope.spawn(move || {
+                let result = job();
+                let _ = done.send(());
+                result
+            });
+            while let Err(RecvTimeoutError::Timeout) =
+                finished.recv_timeout(Duration::from_millis(50))
+            {
                 if raised.is_none() {
                     if let Err(e) = Python::attach(|py| py.check_signals()) {
                         raised = Some(e);
