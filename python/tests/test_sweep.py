@@ -42,15 +42,16 @@ CASES = [
 ]
 
 
-def cli_csv(binary, model, flags, extra=()):
-    done = subprocess.run(
-        [binary, "sweep", model, *flags, *extra, "--quiet"],
-        capture_output=True,
-        text=True,
-    )
+def cli_rows(binary, args):
+    """The header and rows of the CSV ``hevis ARGS --quiet`` prints."""
+    done = subprocess.run([binary, *args, "--quiet"], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     rows = list(csv.reader(io.StringIO(done.stdout)))
     return rows[0], rows[1:]
+
+
+def cli_csv(binary, model, flags, extra=()):
+    return cli_rows(binary, ["sweep", model, *flags, *extra])
 
 
 def assert_same(table, header, rows):
