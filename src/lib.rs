@@ -15,10 +15,13 @@
 //!   spring (section 5.3), with the stiff integrators they need;
 //! - [`dynamics`]: the hybrid damper assembled (eq 1.1) and the active n-stack isolator under
 //!   control (eqs 1.2-1.4, sections 5.3-5.4);
+//! - [`codesign`]: the tubular damper in the quarter car, eq 4.1's constants and the masses
+//!   from the damper's geometry and winding.
 //! - [`registry`]: every sweepable model, one registration line each (the command line and the
 //!   Python package list the models from it).
 #![deny(missing_docs)]
 
+pub use hevis_codesign as codesign;
 pub use hevis_dynamics as dynamics;
 pub use hevis_hydraulics as hydraulics;
 pub use hevis_magnetics as magnetics;

@@ -39,6 +39,11 @@ CASES = [
         dict(freq_hz=[5.0, 8.0], settle_s=1, duration_s=2),
         ["--freq-hz", "list:5,8", "--settle-s", "1", "--duration-s", "2"],
     ),
+    (
+        "codesign",
+        dict(tau_mm=[20.0, 30.0], ks=[15000.0, 25000.0], connection="star"),
+        ["--tau-mm", "list:20,30", "--ks", "list:15000,25000", "--connection", "star"],
+    ),
 ]
 
 
