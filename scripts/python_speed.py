@@ -169,7 +169,7 @@ def optimize_rows():
               f"{t_hevis:.3f} s HV {hv_hevis:.4f}", flush=True)
     med = [statistics.median(x) for x in zip(*runs)]
     print(f"optimize suspension 100 x 200, medians of 3 seeds: hevis.optimize {med[1]:.3f} s, "
-          f"pymoo {getattr(pymoo, "__version__", "?")} NSGA-II {med[0]:.2f} s, ratio {med[0] / med[1]:.1f}x "
+          f"pymoo {getattr(pymoo, '__version__', '?')} NSGA-II {med[0]:.2f} s, ratio {med[0] / med[1]:.1f}x "
           f"(goal >= 10x); hypervolume hevis {med[3]:.4f} against pymoo {med[2]:.4f}", flush=True)
 
 
