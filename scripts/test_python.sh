@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The Python package's tests: a virtual environment under target/, numpy and pytest from pip's
-# package index, the package built from python/ by `pip install ./python` (maturin, its own
-# target folder so cargo's release build is not rebuilt), then pytest on python/tests.
+# package index, the package built from python/ by `pip install ./python` (maturin, in the
+# workspace's target/, so it reuses the dependencies `cargo test --workspace --release` built:
+# only pyo3 and the extension are compiled again), then pytest on python/tests.
 # sweep and optimize are compared with the `hevis` binary of `cargo test --workspace --release`
 # (target/release/hevis; built here if it is missing; HEVIS_CLI overrides).
 set -euo pipefail
@@ -13,6 +14,5 @@ if [ ! -x "$VENV/bin/python" ]; then
 fi
 "$VENV/bin/python" -m pip install --quiet --upgrade pip
 "$VENV/bin/python" -m pip install --quiet numpy pytest
-"$VENV/bin/python" -m pip install --quiet --force-reinstall --no-deps ./python \
-    -C maturin.build-args="--target-dir $(pwd)/target/pyext"
+"$VENV/bin/python" -m pip install --quiet --force-reinstall --no-deps ./python
 "$VENV/bin/python" -m pytest -q python/tests "$@"

@@ -43,7 +43,7 @@ def test_threads_do_not_change_a_bit():
 def test_every_front_row_is_a_sweep_of_its_inputs():
     result = hevis.optimize("suspension", population=24, generations=8, seed=11)
     assert result.num_rows > 0
-    names = [i["name"] for i in hevis.inputs("suspension")]
+    names = [i.name for i in hevis.inputs("suspension")]
     extra = {"rank", "crowding", "violation"}
     assert set(names) <= set(result.columns)
     for k in range(result.num_rows):
