@@ -102,7 +102,7 @@ def cel_rows():
     hevis.cel(kc, p, c, s)  # warm up
     rust, python = [], []
     # alternate the two, so drift of this shared machine hits both alike
-    for _ in range(7):
+    for _ in range(25):
         rust.append(_hevis._time_cel_batch(kc, p, c, s, 1))
         python.append(best_of(lambda: hevis.cel(kc, p, c, s), 1))
     rust, python = min(rust), min(python)

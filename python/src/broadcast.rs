@@ -183,7 +183,10 @@ pub fn map<const N_IN: usize, const N_OUT: usize>(
             core::array::from_fn(|_| &mut iter.next().expect("one vector per output")[start..end]);
         kernel(inputs, outputs);
         for out in &outs {
-            if let Some(k) = out[start..end].iter().position(|v| v.is_nan()) {
+            let chunk = &out[start..end];
+            // A branch-free scan (it vectorizes); the index only when there is a NaN.
+            if chunk.iter().fold(false, |any, v| any | v.is_nan()) {
+                let k = chunk.iter().position(|v| v.is_nan()).unwrap_or(0);
                 return Err(start + k);
             }
         }
