@@ -17,6 +17,8 @@
 //!   control (eqs 1.2-1.4, sections 5.3-5.4);
 //! - [`codesign`]: the tubular damper in the quarter car, eq 4.1's constants and the masses
 //!   from the damper's geometry and winding.
+//! - [`registry`]: every sweepable model, one registration line each (the command line and the
+//!   Python package list the models from it).
 #![deny(missing_docs)]
 
 pub use hevis_codesign as codesign;
@@ -25,5 +27,6 @@ pub use hevis_hydraulics as hydraulics;
 pub use hevis_magnetics as magnetics;
 pub use hevis_model as model;
 pub use hevis_optimize as optimize;
+pub use hevis_registry as registry;
 pub use hevis_suspension as suspension;
 pub use hevis_sweep as sweep;
