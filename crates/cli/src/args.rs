@@ -182,11 +182,12 @@ pub struct OptimizeSuspensionArgs {
     /// Worker threads for the objective evaluations [default: all cores].
     #[arg(long)]
     pub threads: Option<usize>,
-    /// Write the front to FILE (.csv, with the hypervolume history in FILE_STEM.hypervolume.csv;
-    /// or .mcap, with both tables as channels) instead of CSV on stdout.
+    /// Write the front to FILE (.csv or .parquet, with the hypervolume history in
+    /// FILE_STEM.hypervolume.csv or .parquet; or .mcap, with both tables as channels) instead of
+    /// CSV on stdout.
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     pub output: Option<PathBuf>,
-    /// Output format when the extension does not say (csv or mcap).
+    /// Output format when the extension does not say (csv, mcap or parquet).
     #[arg(long)]
     pub format: Option<String>,
     /// No summary on stderr.
@@ -219,11 +220,11 @@ pub struct BumpArgs {
     /// Output step of the time series (s); the integration is exact whatever it is.
     #[arg(long, default_value_t = Bump::default().time_step)]
     pub time_step_s: f64,
-    /// Write the time series to FILE (.csv or .mcap, simulated time as log_time; - for CSV on
+    /// Write the time series to FILE (.csv, .parquet or .mcap, simulated time as log_time; - for CSV on
     /// standard output, the summary row then on standard error).
     #[arg(short = 'o', long = "output", value_name = "FILE")]
     pub output: Option<PathBuf>,
-    /// Output format when the extension does not say (csv or mcap).
+    /// Output format when the extension does not say (csv, mcap or parquet).
     #[arg(long)]
     pub format: Option<String>,
     /// The car.
@@ -234,7 +235,7 @@ pub struct BumpArgs {
 /// Arguments of `hevis merge`.
 #[derive(Debug, Args)]
 pub struct MergeArgs {
-    /// The merged output (.csv or .mcap, as the shards).
+    /// The merged output (.csv, .mcap or .parquet, as the shards).
     #[arg(short = 'o', long = "output")]
     pub output: PathBuf,
     /// The shard files; each needs its FILE.manifest.json beside it.
@@ -275,10 +276,10 @@ pub struct StrokeArgs {
     /// Integrator: bdf, tr-bdf2, esdirk34 (implicit) or tsit45 (explicit).
     #[arg(long, default_value = "bdf")]
     pub method: String,
-    /// Write the loop to FILE (.csv or .mcap).
+    /// Write the loop to FILE (.csv, .mcap or .parquet).
     #[arg(short = 'o', long = "output")]
     pub output: Option<PathBuf>,
-    /// Output format when the extension does not say (csv or mcap).
+    /// Output format when the extension does not say (csv, mcap or parquet).
     #[arg(long)]
     pub format: Option<String>,
 }
@@ -612,12 +613,12 @@ impl Args for IsolatorArgs {
                     .long("output")
                     .value_name("FILE")
                     .value_parser(clap::value_parser!(PathBuf))
-                    .help("write the time series to FILE (.csv or .mcap; - for CSV on stdout, the summary then on stderr)"),
+                    .help("write the time series to FILE (.csv, .mcap or .parquet; - for CSV on stdout, the summary then on stderr)"),
             )
             .arg(
                 Arg::new("format")
                     .long("format")
-                    .value_name("csv|mcap")
+                    .value_name("csv|mcap|parquet")
                     .help("series format when the extension does not say"),
             )
             .arg(

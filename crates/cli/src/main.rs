@@ -19,6 +19,14 @@ fn main() -> ExitCode {
                 Err(UsageError::new("hevis sweep needs a model (try hevis sweep --help)").into())
             }
         },
+        Some(("sensitivity", study)) => match study.subcommand() {
+            Some((model, flags)) => commands::sensitivity::run_command(model, flags, &mut err),
+            None => Err(UsageError::new("hevis sensitivity needs a model").into()),
+        },
+        Some(("tolerance", study)) => match study.subcommand() {
+            Some((model, flags)) => commands::tolerance::run_command(model, flags, &mut err),
+            None => Err(UsageError::new("hevis tolerance needs a model").into()),
+        },
         _ => match Cli::from_arg_matches(&matches) {
             Ok(cli) => {
                 let stdout = std::io::stdout();

@@ -7,15 +7,21 @@ pub mod fit;
 pub mod force;
 pub mod kernel;
 pub mod optimize;
+pub mod sensitivity;
 pub mod simulate;
+pub mod study;
 pub mod suspension;
 pub mod sweep;
+pub mod tolerance;
 
-/// The whole command tree: the derived commands and `hevis sweep MODEL` for every model (for
-/// `--help`, completions and the man page).
+/// The whole command tree: the derived commands and `hevis sweep|sensitivity|tolerance MODEL`
+/// for every model (for `--help`, completions and the man page).
 pub fn command() -> clap::Command {
     use clap::CommandFactory;
-    crate::args::Cli::command().subcommand(sweep::command())
+    crate::args::Cli::command()
+        .subcommand(sweep::command())
+        .subcommand(sensitivity::command())
+        .subcommand(tolerance::command())
 }
 
 use crate::UsageError;

@@ -11,8 +11,9 @@
 //!   0) and after each generation: `generation,evaluations,hypervolume`, with the reference
 //!   point `--hv-reference`.
 //!
-//! Without `-o` the front goes to stdout as CSV. With `-o front.csv` the front goes there and
-//! the hypervolume history beside it in `front.hypervolume.csv`; with `-o front.mcap` both go
+//! Without `-o` the front goes to stdout as CSV. With `-o front.csv` (or `front.parquet`) the
+//! front goes there and the hypervolume history beside it in `front.hypervolume.csv` (or
+//! `.parquet`, with the run's settings as key-value metadata); with `-o front.mcap` both go
 //! into one file as the channels `/hevis/optimize/suspension/front` (log_time: row index + 1 ms)
 //! and `/hevis/optimize/suspension/hypervolume` (log_time: generation + 1 ms), with the run's
 //! settings in the `hevis` metadata record. Given a seed, the files are byte-identical for any
@@ -314,6 +315,18 @@ pub fn run(
                 &info,
             )?;
         }
+        (Some(path), Some(Format::Parquet)) => {
+            let info = BTreeMap::from([
+                ("command_line".to_string(), plan.command_line.clone()),
+                ("seed".to_string(), args.seed.to_string()),
+                ("hv_reference".to_string(), join(&args.hv_reference)),
+            ]);
+            let sidecar = hypervolume_path(path).with_extension("parquet");
+            let history_file = AtomicFile::create(&sidecar)?;
+            let front_file = AtomicFile::create(path)?;
+            write_parquet(history_file, &HYPERVOLUME_COLUMNS, &history, &[0, 1], &info)?;
+            write_parquet(front_file, &FRONT_COLUMNS, &front, &[8], &info)?;
+        }
         _ => {
             write_csv(&mut *out, &FRONT_COLUMNS, &front, &[8])?;
             out.flush().context("writing to standard output")?;
@@ -349,6 +362,37 @@ pub fn hypervolume_path(front: &Path) -> PathBuf {
         .map(|s| s.to_string_lossy().to_string())
         .unwrap_or_default();
     front.with_file_name(format!("{stem}.hypervolume.csv"))
+}
+
+/// A Parquet table; the columns listed in `whole` are counts (integer columns).
+fn write_parquet(
+    file: AtomicFile,
+    columns: &[&str],
+    rows: &[Vec<f64>],
+    whole: &[usize],
+    info: &BTreeMap<String, String>,
+) -> Result<()> {
+    use hevis_sweep::sink::parquet::{write_fields, ColumnKind};
+    let kinds: Vec<(&str, ColumnKind)> = columns
+        .iter()
+        .enumerate()
+        .map(|(c, n)| {
+            (
+                *n,
+                if whole.contains(&c) {
+                    ColumnKind::Whole
+                } else {
+                    ColumnKind::Float
+                },
+            )
+        })
+        .collect();
+    let fields: Vec<Vec<Field>> = rows
+        .iter()
+        .map(|row| row.iter().map(|&v| Field::Number(v)).collect())
+        .collect();
+    write_fields(file, &kinds, &fields, info)?;
+    Ok(())
 }
 
 /// A CSV table; the columns listed in `whole` are counts, written without a decimal point.

@@ -1,4 +1,5 @@
-//! `hevis sweep MODEL [FLAGS]`: any model over any design into CSV or MCAP, whole or sharded.
+//! `hevis sweep MODEL [FLAGS]`: any model over any design into CSV, MCAP or Parquet, whole or
+//! sharded.
 //!
 //! The flags of a model are made from its table, so every model gets the same interface: one
 //! flag per input taking a spec (`0.6`, `lin:A:B:N`, `log:A:B:N`, `list:A,B,C`), its options,
@@ -11,14 +12,14 @@ use crate::UsageError;
 use anyhow::Result;
 use clap::{Arg, ArgAction, ArgMatches, Command};
 use hevis_model::Model;
-use hevis_sweep::{run, Destination, Plan, Request, RunOptions};
+use hevis_sweep::{run, Destination, Plan, Points, Request, RunOptions};
 use std::path::PathBuf;
 
 /// The `sweep` subcommand with one sub-subcommand per model.
 pub fn command() -> Command {
     let mut sweep = Command::new("sweep")
         .about(
-            "Evaluate a model over a design of parameter values; CSV to stdout, or CSV/MCAP files",
+            "Evaluate a model over a design of parameter values; CSV to stdout, or CSV/MCAP/Parquet files",
         )
         .subcommand_required(true)
         .arg_required_else_help(false);
@@ -48,9 +49,10 @@ fn model_command(model: &dyn Model) -> Command {
         .arg(Arg::new("sample").long("sample").value_name("lhs|halton|sobol").help("draw --samples points instead of the full factorial grid"))
         .arg(Arg::new("samples").long("samples").value_name("N").value_parser(clap::value_parser!(u64)).help("number of sampled points"))
         .arg(Arg::new("seed").long("seed").value_name("S").value_parser(clap::value_parser!(u64)).help("seed of the sampler [default: 0]"))
+        .arg(design_arg())
         .next_help_heading("Output")
-        .arg(Arg::new("output").short('o').long("output").value_name("FILE").value_parser(clap::value_parser!(PathBuf)).help("write to FILE (.csv or .mcap) instead of CSV on stdout (- is stdout)"))
-        .arg(Arg::new("format").long("format").value_name("csv|mcap").help("output format when the extension does not say"))
+        .arg(Arg::new("output").short('o').long("output").value_name("FILE").value_parser(clap::value_parser!(PathBuf)).help("write to FILE (.csv, .mcap or .parquet) instead of CSV on stdout (- is stdout)"))
+        .arg(Arg::new("format").long("format").value_name("csv|mcap|parquet").help("output format when the extension does not say"))
         .arg(Arg::new("columns").long("columns").value_name("A,B,...").help("write only these columns, in this order (hevis columns lists them)"))
         .arg(Arg::new("threads").long("threads").value_name("N").value_parser(clap::value_parser!(usize)).help("worker threads [default: all cores]"))
         .arg(Arg::new("quiet").long("quiet").short('q').action(ArgAction::SetTrue).help("no progress bar and no summary on stderr"))
@@ -58,6 +60,15 @@ fn model_command(model: &dyn Model) -> Command {
         .arg(Arg::new("shard").long("shard").value_name("K/N").help("evaluate the K-th (0-based) of N contiguous index ranges; falls back to SLURM_ARRAY_TASK_ID/COUNT or JOB_COMPLETION_INDEX with --shards"))
         .arg(Arg::new("shards").long("shards").value_name("N").value_parser(clap::value_parser!(u64)).help("number of shards (with --out-dir: run all N locally, skipping complete ones)"))
         .arg(Arg::new("out_dir").long("out-dir").value_name("DIR").value_parser(clap::value_parser!(PathBuf)).help("write shard files shard-K-of-N.EXT with manifests into DIR"))
+}
+
+/// `--design FILE`, shared by sweep, sensitivity and tolerance.
+pub fn design_arg() -> Arg {
+    Arg::new("design")
+        .long("design")
+        .value_name("FILE")
+        .value_parser(clap::value_parser!(PathBuf))
+        .help("evaluate the points of a CSV or Parquet file whose columns name inputs (flags' units, choices by name), in its order; its columns replace those flags, every other flag must be a constant")
 }
 
 /// Runs `hevis sweep NAME` with its matches.
@@ -74,6 +85,7 @@ pub fn run_command(
         samples: m.get_one::<u64>("samples").copied(),
         seed: m.get_one::<u64>("seed").copied(),
         columns: m.get_one::<String>("columns").cloned(),
+        points: m.get_one::<PathBuf>("design").cloned().map(Points::File),
     };
     let plan = Plan::new(model, &request)?;
     let output = m.get_one::<PathBuf>("output").cloned();

@@ -11,6 +11,8 @@ pub fn all() -> Vec<Box<dyn Model>> {
         model(hevis_suspension::table::SuspensionStudy),
         model(hevis_suspension::table::BodeStudy),
         model(hevis_dynamics::table::IsolatorStudy),
+        model(hevis_sensitivity::test_functions::IshigamiStudy),
+        model(hevis_sensitivity::test_functions::GFunctionStudy),
     ]
 }
 
