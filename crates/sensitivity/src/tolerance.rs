@@ -320,7 +320,8 @@ fn column_value(plan: &Plan, rows: &Rows, r: usize, column: &str) -> f64 {
     match plan.layout.sources[c] {
         Source::Output(j) => rows.output(r, j),
         Source::Input(i, _) => rows.input(r, i),
-        Source::Status => f64::NAN,
+        // A sweep's layout has no extra columns; a status is no number.
+        Source::Status | Source::Extra(_) => f64::NAN,
     }
 }
 

@@ -17,7 +17,7 @@ use crate::error::{Result, SweepError};
 use crate::param::ParamSpec;
 use crate::shard;
 use crate::sink::Layout;
-use hevis_model::{Model, OptionRole};
+use hevis_model::{InputSpecs, Model, OptionRole};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -76,77 +76,34 @@ impl Plan {
     /// Resolves `request` for `model`.
     pub fn new(model: Box<dyn Model>, request: &Request) -> Result<Plan> {
         let name = model.name();
-        for given in request.specs.keys() {
-            if !model.inputs().iter().any(|i| i.name == given.as_str()) {
-                return Err(SweepError::Request(format!(
-                    "the {name} model has no input '{given}'"
-                )));
-            }
+        if request.points.is_some()
+            && (request.sample.is_some() || request.samples.is_some() || request.seed.is_some())
+        {
+            return Err(SweepError::Request(
+                "--design gives the points: leave out --sample, --samples and --seed".to_string(),
+            ));
         }
-        let from_options = option_specs(model.as_ref(), request)?;
-        let mut texts = Vec::with_capacity(model.inputs().len());
-        for input in model.inputs() {
-            let text = match (request.specs.get(input.name), from_options.get(input.name)) {
-                (Some(_), Some((OptionRole::Shorthand, option, _))) => {
-                    return Err(SweepError::Request(format!(
-                        "{option} and {} both set {}; give one of them",
-                        input.flag(),
-                        input.name
-                    )))
-                }
-                (Some(text), _) => text.clone(),
-                (None, Some((_, _, text))) => text.clone(),
-                (None, None) => input.default_text(),
-            };
-            texts.push(text);
-        }
-        let mut specs = texts
-            .iter()
-            .zip(model.inputs())
-            .map(|(text, input)| ParamSpec::parse(input, text))
-            .collect::<Result<Vec<_>>>()?;
-        let table = match &request.points {
-            Some(points) => Some(table_specs(
-                model.as_ref(),
-                request,
-                points,
-                &texts,
-                &mut specs,
-            )?),
-            None => None,
-        };
+        let Resolved {
+            specs,
+            methods,
+            written,
+            table,
+        } = resolve(
+            model.as_ref(),
+            &request.specs,
+            &request.options,
+            &Vec::new(),
+            request.points.as_ref(),
+        )?;
         let in_table = |k: usize| table.as_ref().is_some_and(|t| t.column_of(k).is_some());
-        let methods = methods_used(model.as_ref(), &specs);
         let mut command_line = format!("hevis sweep {name}");
         let mut canonical = format!("hevis {};model={name}", env!("CARGO_PKG_VERSION"));
-        for (k, input) in model.inputs().iter().enumerate() {
-            let read = methods.iter().any(|m| input.read_by(m)) || methods.is_empty();
-            if in_table(k) {
-                if !read {
-                    let source = table
-                        .as_ref()
-                        .map(|t| t.source.as_str())
-                        .unwrap_or_default();
-                    return Err(not_read(
-                        model.as_ref(),
-                        k,
-                        &format!("(a column of {source})"),
-                    ));
-                }
-                canonical.push_str(&format!(";{}=table", input.name));
-                continue;
+        for (k, spec) in &written {
+            let input = &model.inputs()[*k];
+            if !in_table(*k) {
+                command_line.push_str(&format!(" {} {spec}", input.flag()));
             }
-            if read {
-                let c = specs[k].canonical(input);
-                command_line.push_str(&format!(" {} {c}", input.flag()));
-                canonical.push_str(&format!(";{}={c}", input.name));
-                continue;
-            }
-            let default = ParamSpec::parse(input, &input.default_text())?;
-            if values(&specs[k]) != values(&default) {
-                return Err(not_read(model.as_ref(), k, texts[k].trim()));
-            }
-            specs[k] = ParamSpec::Constant(default.value(0));
+            canonical.push_str(&format!(";{}={spec}", input.name));
         }
         let kind = match (&table, &request.sample) {
             (Some(table), _) => DesignKind::Table(table.clone()),
@@ -220,16 +177,11 @@ impl Plan {
 /// constant. Flags that a design file's columns replace must not be given.
 fn table_specs(
     model: &dyn Model,
-    request: &Request,
+    given: &BTreeMap<String, String>,
     points: &Points,
     texts: &[String],
     specs: &mut [ParamSpec],
 ) -> Result<Arc<PointTable>> {
-    if request.sample.is_some() || request.samples.is_some() || request.seed.is_some() {
-        return Err(SweepError::Request(
-            "--design gives the points: leave out --sample, --samples and --seed".to_string(),
-        ));
-    }
     let (table, from_file) = match points {
         Points::File(path) => (
             Arc::new(design_file::read(path, model.name(), model.inputs())?),
@@ -241,7 +193,7 @@ fn table_specs(
         match table.column_of(k) {
             Some(c) => {
                 if from_file {
-                    if let Some(text) = request.specs.get(input.name) {
+                    if let Some(text) = given.get(input.name) {
                         return Err(SweepError::Request(format!(
                             "{} {text} and the column {} of {} both set {}; give one of them",
                             input.flag(),
@@ -258,30 +210,124 @@ fn table_specs(
             }
             None if specs[k].is_swept() => {
                 let text = texts[k].trim();
-                return Err(SweepError::Request(
-                    if request.specs.contains_key(input.name) {
-                        format!(
+                return Err(SweepError::Request(if given.contains_key(input.name) {
+                    format!(
                             "{} {text}: a range, but {} gives the points; give {} a constant or add a column {} to it",
                             input.flag(),
                             table.source,
                             input.flag(),
                             input.name
                         )
-                    } else {
-                        format!(
+                } else {
+                    format!(
                             "{} has no column {}, and {} defaults to the range {text}; add the column or give {} a constant",
                             table.source,
                             input.name,
                             input.flag(),
                             input.flag()
                         )
-                    },
-                ));
+                }));
             }
             None => {}
         }
     }
     Ok(table)
+}
+
+/// A request's specs, resolved for every input of a model.
+pub(crate) struct Resolved {
+    /// One spec per input, in table order.
+    pub specs: Vec<ParamSpec>,
+    /// The methods the specs of the method choice name (empty for a model without methods).
+    pub methods: Vec<&'static str>,
+    /// `(input index, canonical spec)` of every input those methods read, in table order (`table`
+    /// for a column of the table design).
+    pub written: Vec<(usize, String)>,
+    /// The table design, if the points came from one.
+    pub table: Option<Arc<PointTable>>,
+}
+
+/// Resolves the spec of every input of `model`: the user's (`specs`, by input name), else the
+/// one an option supplies, else the one `search` supplies (an optimisation's default range),
+/// else the input's default. An input no method of the run reads keeps its default, and giving
+/// it another value is a usage error. With `points`, the table's columns replace their inputs'
+/// specs (and may choose the methods); every other input must then be a constant.
+pub(crate) fn resolve(
+    model: &dyn Model,
+    given: &BTreeMap<String, String>,
+    options: &BTreeMap<String, String>,
+    search: &InputSpecs,
+    points: Option<&Points>,
+) -> Result<Resolved> {
+    let name = model.name();
+    for input_name in given.keys() {
+        if !model.inputs().iter().any(|i| i.name == input_name.as_str()) {
+            return Err(SweepError::Request(format!(
+                "the {name} model has no input '{input_name}'"
+            )));
+        }
+    }
+    let from_options = option_specs(model, options)?;
+    let mut texts = Vec::with_capacity(model.inputs().len());
+    for input in model.inputs() {
+        let searched = search.iter().find(|(n, _)| *n == input.name);
+        let text = match (given.get(input.name), from_options.get(input.name)) {
+            (Some(_), Some((OptionRole::Shorthand, option, _))) => {
+                return Err(SweepError::Request(format!(
+                    "{option} and {} both set {}; give one of them",
+                    input.flag(),
+                    input.name
+                )))
+            }
+            (Some(text), _) => text.clone(),
+            (None, Some((_, _, text))) => text.clone(),
+            (None, None) => match searched {
+                Some((_, text)) => text.clone(),
+                None => input.default_text(),
+            },
+        };
+        texts.push(text);
+    }
+    let mut specs = texts
+        .iter()
+        .zip(model.inputs())
+        .map(|(text, input)| ParamSpec::parse(input, text))
+        .collect::<Result<Vec<_>>>()?;
+    let table = match points {
+        Some(points) => Some(table_specs(model, given, points, &texts, &mut specs)?),
+        None => None,
+    };
+    let methods = methods_used(model, &specs);
+    let mut written = Vec::new();
+    for (k, input) in model.inputs().iter().enumerate() {
+        let read = methods.iter().any(|m| input.read_by(m)) || methods.is_empty();
+        if let Some(table) = table.as_ref().filter(|t| t.column_of(k).is_some()) {
+            if !read {
+                return Err(not_read(
+                    model,
+                    k,
+                    &format!("(a column of {})", table.source),
+                ));
+            }
+            written.push((k, "table".to_string()));
+            continue;
+        }
+        if read {
+            written.push((k, specs[k].canonical(input)));
+            continue;
+        }
+        let default = ParamSpec::parse(input, &input.default_text())?;
+        if values(&specs[k]) != values(&default) {
+            return Err(not_read(model, k, texts[k].trim()));
+        }
+        specs[k] = ParamSpec::Constant(default.value(0));
+    }
+    Ok(Resolved {
+        specs,
+        methods,
+        written,
+        table,
+    })
 }
 
 /// Every value a spec names.
@@ -333,9 +379,9 @@ fn not_read(model: &dyn Model, k: usize, text: &str) -> SweepError {
 /// option naming an input the model does not have, are usage errors.
 fn option_specs(
     model: &dyn Model,
-    request: &Request,
+    options: &BTreeMap<String, String>,
 ) -> Result<BTreeMap<&'static str, (OptionRole, String, String)>> {
-    for given in request.options.keys() {
+    for given in options.keys() {
         if !model.options().iter().any(|o| o.name == given.as_str()) {
             return Err(SweepError::Request(format!(
                 "the {} model has no option '{given}'",
@@ -346,7 +392,7 @@ fn option_specs(
     let mut specs: BTreeMap<&'static str, (OptionRole, String, String)> = BTreeMap::new();
     for role in [OptionRole::Defaults, OptionRole::Shorthand] {
         for option in model.options().iter().filter(|o| o.role == role) {
-            let Some(value) = request.options.get(option.name) else {
+            let Some(value) = options.get(option.name) else {
                 continue;
             };
             let flag = option.flag();

@@ -14,12 +14,13 @@ pub mod suspension;
 pub mod sweep;
 pub mod tolerance;
 
-/// The whole command tree: the derived commands and `hevis sweep|sensitivity|tolerance MODEL`
-/// for every model (for `--help`, completions and the man page).
+/// The whole command tree: the derived commands, and `hevis sweep|optimize|sensitivity|tolerance
+/// MODEL` for every model (for `--help`, completions and the man page).
 pub fn command() -> clap::Command {
     use clap::CommandFactory;
     crate::args::Cli::command()
         .subcommand(sweep::command())
+        .subcommand(optimize::command())
         .subcommand(sensitivity::command())
         .subcommand(tolerance::command())
 }

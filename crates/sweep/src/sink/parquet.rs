@@ -105,6 +105,15 @@ pub fn sweep_schema(model: &dyn Model, layout: &Layout) -> SchemaRef {
                     false,
                     "ok, a note on a legitimate empty output, or why the point failed",
                 ),
+                Source::Extra(k) => {
+                    let extra = &layout.extras[k];
+                    let data_type = if extra.whole {
+                        DataType::Int64
+                    } else {
+                        DataType::Float64
+                    };
+                    (data_type, true, extra.help)
+                }
             };
             let field = ArrowField::new(*name, data_type, nullable);
             if help.is_empty() {
@@ -150,7 +159,7 @@ impl Encoder for ParquetEncoder {
 
     fn encode(&self, block: &Block) -> Vec<Chunk> {
         let rows = block.rows();
-        let width = self.layout.inputs + self.layout.outputs;
+        let width = self.layout.width();
         let value = |r: usize, k: usize| block.values[r * width + k];
         self.layout
             .sources
@@ -177,6 +186,22 @@ impl Encoder for ParquetEncoder {
                         .map(|s| Some(s.as_text().to_string()))
                         .collect(),
                 ),
+                Source::Extra(e) => {
+                    let k = self.layout.inputs + self.layout.outputs + e;
+                    let valid: Vec<bool> = (0..rows).map(|r| !value(r, k).is_nan()).collect();
+                    if self.layout.extras[e].whole {
+                        // A count is a whole number; the driver stores it as a double.
+                        let values = (0..rows)
+                            .map(|r| if valid[r] { value(r, k) as i64 } else { 0 })
+                            .collect();
+                        Chunk::Whole(values, valid)
+                    } else {
+                        let values = (0..rows)
+                            .map(|r| if valid[r] { value(r, k) } else { 0.0 })
+                            .collect();
+                        Chunk::Float(values, Some(valid))
+                    }
+                }
             })
             .collect()
     }
@@ -401,6 +426,17 @@ impl ParquetWriter {
         layout: &Layout,
         info: &RunInfo,
     ) -> Result<ParquetWriter> {
+        ParquetWriter::for_layout(file, model, layout, &info.metadata())
+    }
+
+    /// A writer for rows of `layout` (a sweep's, or an optimiser's with its extra columns) with
+    /// the key-value metadata `metadata`.
+    pub fn for_layout(
+        file: AtomicFile,
+        model: &dyn Model,
+        layout: &Layout,
+        metadata: &BTreeMap<String, String>,
+    ) -> Result<ParquetWriter> {
         let names: Vec<Vec<&str>> = layout
             .sources
             .iter()
@@ -409,7 +445,7 @@ impl ParquetWriter {
                 _ => Vec::new(),
             })
             .collect();
-        ParquetWriter::create(file, sweep_schema(model, layout), &names, &info.metadata())
+        ParquetWriter::create(file, sweep_schema(model, layout), &names, metadata)
     }
 
     /// Appends rows, one chunk per column, writing every row group that is complete.
