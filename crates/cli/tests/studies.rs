@@ -50,8 +50,14 @@ fn ishigami_indices_match_their_closed_forms() {
         let [g1, c1, gt, ct] = got[&("y".to_string(), factor.to_string())];
         assert!((g1 - s1).abs() < 0.01, "S1 {factor}: {g1} vs {s1}");
         assert!((gt - st).abs() < 0.01, "ST {factor}: {gt} vs {st}");
-        assert!((g1 - s1).abs() <= c1, "S1 {factor}: {s1} outside {g1} ± {c1}");
-        assert!((gt - st).abs() <= ct, "ST {factor}: {st} outside {gt} ± {ct}");
+        assert!(
+            (g1 - s1).abs() <= c1,
+            "S1 {factor}: {s1} outside {g1} ± {c1}"
+        );
+        assert!(
+            (gt - st).abs() <= ct,
+            "ST {factor}: {st} outside {gt} ± {ct}"
+        );
     }
 }
 
@@ -146,17 +152,42 @@ fn tolerance_yield_and_spread_match_their_closed_forms() {
         .lines()
         .find(|l| l.starts_with("yield "))
         .expect("a yield line");
+    // `yield P [LO, HI] (K of N builds ...)`: the interval is Wilson's score interval of K in N
+    // (recomputed here from its formula), and K/N is within 4 binomial sigmas of 1/2 (a 95 %
+    // interval misses the true yield on one seed in twenty, so the test does not ask for that).
     let inner = line.split(['[', ']']).nth(1).unwrap();
     let (lo, hi) = inner.split_once(", ").unwrap();
     let (lo, hi): (f64, f64) = (lo.parse().unwrap(), hi.parse().unwrap());
-    assert!(lo < 0.5 && 0.5 < hi, "{line}");
+    let counts = line.split('(').nth(1).unwrap();
+    let words: Vec<&str> = counts.split_whitespace().collect();
+    let (k, n): (f64, f64) = (words[0].parse().unwrap(), words[2].parse().unwrap());
+    assert_eq!(n, 20000.0, "{line}");
+    let p = k / n;
+    let z = 1.959_963_984_540_054_f64;
+    let centre = (p + z * z / (2.0 * n)) / (1.0 + z * z / n);
+    let half = z / (1.0 + z * z / n) * (p * (1.0 - p) / n + z * z / (4.0 * n * n)).sqrt();
+    assert!(
+        (lo - (centre - half)).abs() <= 0.0005,
+        "{line}: Wilson low {}",
+        centre - half
+    );
+    assert!(
+        (hi - (centre + half)).abs() <= 0.0005,
+        "{line}: Wilson high {}",
+        centre + half
+    );
+    assert!((p - 0.5).abs() <= 4.0 * (0.25 / n).sqrt(), "{line}");
     let csv = std::fs::read_to_string(&out).unwrap();
     let mut lines = csv.lines();
     assert_eq!(
         lines.next(),
         Some("output,nominal,mean,sd,p1,p5,p50,p95,p99,count,yield,yield_low,yield_high")
     );
-    let row: Vec<&str> = lines.find(|l| l.starts_with("y,")).unwrap().split(',').collect();
+    let row: Vec<&str> = lines
+        .find(|l| l.starts_with("y,"))
+        .unwrap()
+        .split(',')
+        .collect();
     let n = |k: usize| row[k].parse::<f64>().unwrap();
     let sigma = 0.1_f64;
     let sd = ((1.0 - (-2.0 * sigma * sigma).exp()) / 2.0).sqrt();
@@ -167,7 +198,8 @@ fn tolerance_yield_and_spread_match_their_closed_forms() {
     assert!((n(8) - q99).abs() < 0.01, "p99 {} vs {q99}", n(8));
     assert!((n(4) + q99).abs() < 0.01, "p1 {} vs {}", n(4), -q99);
     assert_eq!(row[9], "20000");
-    assert!((n(10) - 0.5).abs() < 0.02);
+    assert_eq!(n(10), p, "the yield column is the stderr line's");
+    assert!((n(11) - (centre - half)).abs() < 1e-9 && (n(12) - (centre + half)).abs() < 1e-9);
 }
 
 fn assert_no_file(path: &Path) {
@@ -189,7 +221,11 @@ fn bad_design_files_name_the_row_and_column_and_leave_no_file() {
     let out_s = out.to_str().unwrap().to_string();
     let cases: [(&str, &str, &str); 5] = [
         ("b_over_a,bogus\n0.5,1\n", "bogus", "unknown column"),
-        ("b_over_a,e_mm\n0.5,10\n", "d_over_c", "missing required column"),
+        (
+            "b_over_a,e_mm\n0.5,10\n",
+            "d_over_c",
+            "missing required column",
+        ),
         (
             "b_over_a,d_over_c,e_mm\n0.5,0.5,10\n1.5,0.5,10\n",
             "row 2",
@@ -245,21 +281,82 @@ fn bad_study_inputs_are_usage_errors_and_leave_no_file() {
     );
     assert_no_file(&out);
     // too few base points for the estimators
-    usage_error(&["sensitivity", "ishigami", "--samples", "2", "-o", o], "--samples");
+    usage_error(
+        &["sensitivity", "ishigami", "--samples", "2", "-o", o],
+        "--samples",
+    );
     assert_no_file(&out);
     // a tolerance study needs a nominal design: no ranges left
     usage_error(
-        &["tolerance", "ishigami", "--tol", "x1=+-1%", "-o", o],
-        "x2",
+        &[
+            "tolerance",
+            "ishigami",
+            "--x1",
+            "1",
+            "--tol",
+            "x1=+-1%",
+            "-o",
+            o,
+        ],
+        "--x2",
     );
+    // too few builds
+    usage_error(
+        &[
+            "tolerance",
+            "ishigami",
+            "--x1",
+            "1",
+            "--x2",
+            "1",
+            "--x3",
+            "1",
+            "--tol",
+            "x1=+-1%",
+            "--samples",
+            "5",
+            "-o",
+            o,
+        ],
+        "--samples 5",
+    );
+    assert_no_file(&out);
     assert_no_file(&out);
     // a malformed tolerance and requirement
     usage_error(
-        &["tolerance", "ishigami", "--x1", "1", "--x2", "1", "--x3", "1", "--tol", "x1=1%", "-o", o],
+        &[
+            "tolerance",
+            "ishigami",
+            "--x1",
+            "1",
+            "--x2",
+            "1",
+            "--x3",
+            "1",
+            "--tol",
+            "x1=1%",
+            "-o",
+            o,
+        ],
         "x1=1%",
     );
     usage_error(
-        &["tolerance", "ishigami", "--x1", "1", "--x2", "1", "--x3", "1", "--tol", "x1=+-1%", "--require", "nope>=1", "-o", o],
+        &[
+            "tolerance",
+            "ishigami",
+            "--x1",
+            "1",
+            "--x2",
+            "1",
+            "--x3",
+            "1",
+            "--tol",
+            "x1=+-1%",
+            "--require",
+            "nope>=1",
+            "-o",
+            o,
+        ],
         "nope",
     );
     assert_no_file(&out);
@@ -292,7 +389,12 @@ fn an_optimisation_front_reads_back_from_parquet_as_its_csv() {
     let csv = std::fs::read_to_string(&csv_path).unwrap();
     let mut lines = csv.lines();
     let header: Vec<&str> = lines.next().unwrap().split(',').collect();
-    let names: Vec<&str> = table.schema.fields().iter().map(|f| f.name().as_str()).collect();
+    let names: Vec<&str> = table
+        .schema
+        .fields()
+        .iter()
+        .map(|f| f.name().as_str())
+        .collect();
     assert_eq!(names, header);
     let rank = table.schema.field_with_name("rank").unwrap();
     assert_eq!(format!("{:?}", rank.data_type()), "Int64");
@@ -302,7 +404,10 @@ fn an_optimisation_front_reads_back_from_parquet_as_its_csv() {
     for (c, name) in names.iter().enumerate() {
         let column = batch.column(c);
         let cells: Vec<Option<String>> = match numbers(column.as_ref(), name) {
-            Ok(values) => values.into_iter().map(|v| v.map(|x| format!("{x:?}"))).collect(),
+            Ok(values) => values
+                .into_iter()
+                .map(|v| v.map(|x| format!("{x:?}")))
+                .collect(),
             Err(_) => strings(column.as_ref(), name).unwrap(),
         };
         for (r, row) in rows.iter().enumerate() {

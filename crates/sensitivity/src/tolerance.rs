@@ -356,6 +356,17 @@ pub fn tolerance(
         }
         None => {
             let inputs = base.model.inputs();
+            // A tolerance on a choice is refused first: it is wrong whatever the other flags.
+            for text in &req.tolerances {
+                let name = text.split_once('=').map_or("", |(n, _)| n);
+                let name = name.trim().trim_start_matches("--").replace('-', "_");
+                if let Some(i) = inputs.iter().position(|i| i.name == name) {
+                    if matches!(inputs[i].kind, InputKind::Choice(_)) {
+                        let zeros = vec![0.0; inputs.len()];
+                        parse_tolerance(base.model.as_ref(), &zeros, text, &req.distribution)?;
+                    }
+                }
+            }
             for (k, spec) in base.design.specs().iter().enumerate() {
                 if spec.is_swept() {
                     let input = &inputs[k];

@@ -63,8 +63,15 @@ pub fn write_csv(out: &mut dyn Write, records: &Records) -> Result<()> {
     for row in records.rows {
         let fields: Vec<Field> = row
             .iter()
-            .map(|f| match f {
+            .zip(records.columns)
+            .map(|(f, (_, kind))| match f {
                 Field::Number(x) if x.is_nan() => Field::Empty,
+                // a count is written as the whole number it is (`20000`, not `20000.0`)
+                Field::Number(x)
+                    if *kind == ColumnKind::Whole && x.fract() == 0.0 && x.abs() < 9.0e15 =>
+                {
+                    Field::Text(format!("{}", *x as i64))
+                }
                 Field::Number(x) => Field::Number(*x),
                 Field::Text(t) => Field::Text(t.clone()),
                 Field::Empty => Field::Empty,
