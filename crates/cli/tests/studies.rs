@@ -125,6 +125,7 @@ fn tolerance_yield_and_spread_match_their_closed_forms() {
     // E[sin^2 x] = (1 - exp(-2 sigma^2)) / 2.
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("t.csv");
+    let builds = dir.path().join("builds.parquet");
     let run = hevis()
         .args([
             "tolerance",
@@ -143,6 +144,8 @@ fn tolerance_yield_and_spread_match_their_closed_forms() {
             "y>=0",
             "-o",
             out.to_str().unwrap(),
+            "--samples-out",
+            builds.to_str().unwrap(),
         ])
         .output()
         .unwrap();
@@ -198,6 +201,23 @@ fn tolerance_yield_and_spread_match_their_closed_forms() {
     assert!((n(8) - q99).abs() < 0.01, "p99 {} vs {q99}", n(8));
     assert!((n(4) + q99).abs() < 0.01, "p1 {} vs {}", n(4), -q99);
     assert_eq!(row[9], "20000");
+    // --samples-out keeps every build: x1 scattered with sd 0.1, x2 and x3 at their nominal 0
+    let table = read_table(&builds).unwrap();
+    assert_eq!(table.rows, 20000);
+    let column = |name: &str| -> Vec<f64> {
+        let c = table.schema.index_of(name).unwrap();
+        table
+            .batches
+            .iter()
+            .flat_map(|b| numbers(b.column(c).as_ref(), name).unwrap())
+            .map(|v| v.unwrap())
+            .collect()
+    };
+    let x1 = column("x1");
+    let m = x1.iter().sum::<f64>() / x1.len() as f64;
+    let s1 = (x1.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (x1.len() - 1) as f64).sqrt();
+    assert!((s1 / sigma - 1.0).abs() < 0.03, "x1 sd {s1}");
+    assert!(column("x2").iter().all(|&x| x == 0.0));
     assert_eq!(n(10), p, "the yield column is the stderr line's");
     assert!((n(11) - (centre - half)).abs() < 1e-9 && (n(12) - (centre + half)).abs() < 1e-9);
 }
