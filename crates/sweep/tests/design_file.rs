@@ -189,10 +189,13 @@ fn shards_of_a_design_file_merge_into_the_whole() {
     );
 }
 
+/// A bad design file: its name, its text, the flags given beside it, and the expected error.
+type BadCase<'a> = (&'a str, &'a str, &'a [(&'a str, &'a str)], &'a str);
+
 #[test]
 fn bad_design_files_name_the_value() {
     let dir = Dir::new("bad");
-    let cases: [(&str, &str, &[(&str, &str)], &str); 9] = [
+    let cases: [BadCase; 9] = [
         (
             "unknown.csv",
             "length_mm,colour\n1,red\n",
