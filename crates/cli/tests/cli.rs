@@ -448,8 +448,8 @@ fn bad_sweep_inputs_name_the_flag_and_leave_no_file() {
         "/nonexistent-dir/out.csv: cannot write",
     );
     usage_error(
-        &["sweep", "stack", "-o", "out.parquet"],
-        "unknown extension '.parquet'",
+        &["sweep", "stack", "-o", "out.xlsx"],
+        "unknown extension '.xlsx'",
     );
     let out = hevis().args(["sweep", "beam"]).output().unwrap();
     assert_eq!(out.status.code(), Some(2));
