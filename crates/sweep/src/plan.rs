@@ -12,12 +12,26 @@
 //! every design point (the model never looks at them).
 
 use crate::design::{Design, DesignKind, Sampler};
+use crate::design_file::{self, PointTable};
 use crate::error::{Result, SweepError};
 use crate::param::ParamSpec;
 use crate::shard;
 use crate::sink::Layout;
 use hevis_model::{InputSpecs, Model, OptionRole};
 use std::collections::BTreeMap;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// Where the points of a table design come from.
+#[derive(Clone, Debug)]
+pub enum Points {
+    /// A CSV or Parquet file (`--design FILE`): its columns replace those inputs' flags, which
+    /// must then not be given.
+    File(PathBuf),
+    /// A table a study made (a sensitivity study's samples, a tolerance study's builds): its
+    /// columns replace those inputs' specs, whatever they were.
+    Table(Arc<PointTable>),
+}
 
 /// What the user asked of a sweep, by input and option name, parsed by nobody yet.
 #[derive(Clone, Debug, Default)]
@@ -34,6 +48,8 @@ pub struct Request {
     pub seed: Option<u64>,
     /// The columns to write (`A,B,...`), in that order.
     pub columns: Option<String>,
+    /// The points, given as a table, instead of a grid or a sampler.
+    pub points: Option<Points>,
 }
 
 /// Everything a sweep needs, resolved.
@@ -60,25 +76,38 @@ impl Plan {
     /// Resolves `request` for `model`.
     pub fn new(model: Box<dyn Model>, request: &Request) -> Result<Plan> {
         let name = model.name();
+        if request.points.is_some()
+            && (request.sample.is_some() || request.samples.is_some() || request.seed.is_some())
+        {
+            return Err(SweepError::Request(
+                "--design gives the points: leave out --sample, --samples and --seed".to_string(),
+            ));
+        }
         let Resolved {
             specs,
             methods,
             written,
+            table,
         } = resolve(
             model.as_ref(),
             &request.specs,
             &request.options,
             &Vec::new(),
+            request.points.as_ref(),
         )?;
+        let in_table = |k: usize| table.as_ref().is_some_and(|t| t.column_of(k).is_some());
         let mut command_line = format!("hevis sweep {name}");
         let mut canonical = format!("hevis {};model={name}", env!("CARGO_PKG_VERSION"));
         for (k, spec) in &written {
             let input = &model.inputs()[*k];
-            command_line.push_str(&format!(" {} {spec}", input.flag()));
+            if !in_table(*k) {
+                command_line.push_str(&format!(" {} {spec}", input.flag()));
+            }
             canonical.push_str(&format!(";{}={spec}", input.name));
         }
-        let kind = match &request.sample {
-            Some(method) => {
+        let kind = match (&table, &request.sample) {
+            (Some(table), _) => DesignKind::Table(table.clone()),
+            (None, Some(method)) => {
                 let method = Sampler::parse(method)?;
                 let samples = request
                     .samples
@@ -89,7 +118,7 @@ impl Plan {
                     seed: request.seed.unwrap_or(0),
                 }
             }
-            None => {
+            (None, None) => {
                 if request.samples.is_some() || request.seed.is_some() {
                     return Err(SweepError::Request(
                         "--samples and --seed go with --sample lhs|halton|sobol".to_string(),
@@ -114,6 +143,9 @@ impl Plan {
                 method.name()
             ));
         }
+        if let Some(table) = &table {
+            command_line.push_str(&format!(" --design {}", table.source));
+        }
         if let Some(selection) = &request.columns {
             command_line.push_str(&format!(" --columns {selection}"));
         }
@@ -125,7 +157,7 @@ impl Plan {
         let spec_hash = shard::text_digest(&canonical);
         let seed = match design.kind() {
             DesignKind::Sampled { seed, .. } => seed.to_string(),
-            DesignKind::Factorial => String::new(),
+            DesignKind::Factorial | DesignKind::Table(_) => String::new(),
         };
         Ok(Plan {
             model,
@@ -140,31 +172,98 @@ impl Plan {
     }
 }
 
+/// Loads a table design and fits the specs to it: a table column's input takes the column
+/// (its spec here lists the column's values, for the methods), every other input must be a
+/// constant. Flags that a design file's columns replace must not be given.
+fn table_specs(
+    model: &dyn Model,
+    given: &BTreeMap<String, String>,
+    points: &Points,
+    texts: &[String],
+    specs: &mut [ParamSpec],
+) -> Result<Arc<PointTable>> {
+    let (table, from_file) = match points {
+        Points::File(path) => (
+            Arc::new(design_file::read(path, model.name(), model.inputs())?),
+            true,
+        ),
+        Points::Table(table) => (table.clone(), false),
+    };
+    for (k, input) in model.inputs().iter().enumerate() {
+        match table.column_of(k) {
+            Some(c) => {
+                if from_file {
+                    if let Some(text) = given.get(input.name) {
+                        return Err(SweepError::Request(format!(
+                            "{} {text} and the column {} of {} both set {}; give one of them",
+                            input.flag(),
+                            input.name,
+                            table.source,
+                            input.name
+                        )));
+                    }
+                }
+                let mut values: Vec<f64> = (0..table.rows).map(|r| table.value(r, c)).collect();
+                values.sort_by(f64::total_cmp);
+                values.dedup();
+                specs[k] = ParamSpec::List(values);
+            }
+            None if specs[k].is_swept() => {
+                let text = texts[k].trim();
+                return Err(SweepError::Request(if given.contains_key(input.name) {
+                    format!(
+                            "{} {text}: a range, but {} gives the points; give {} a constant or add a column {} to it",
+                            input.flag(),
+                            table.source,
+                            input.flag(),
+                            input.name
+                        )
+                } else {
+                    format!(
+                            "{} has no column {}, and {} defaults to the range {text}; add the column or give {} a constant",
+                            table.source,
+                            input.name,
+                            input.flag(),
+                            input.flag()
+                        )
+                }));
+            }
+            None => {}
+        }
+    }
+    Ok(table)
+}
+
 /// A request's specs, resolved for every input of a model.
 pub(crate) struct Resolved {
     /// One spec per input, in table order.
     pub specs: Vec<ParamSpec>,
     /// The methods the specs of the method choice name (empty for a model without methods).
     pub methods: Vec<&'static str>,
-    /// `(input index, canonical spec)` of every input those methods read, in table order.
+    /// `(input index, canonical spec)` of every input those methods read, in table order (`table`
+    /// for a column of the table design).
     pub written: Vec<(usize, String)>,
+    /// The table design, if the points came from one.
+    pub table: Option<Arc<PointTable>>,
 }
 
 /// Resolves the spec of every input of `model`: the user's (`specs`, by input name), else the
 /// one an option supplies, else the one `search` supplies (an optimisation's default range),
 /// else the input's default. An input no method of the run reads keeps its default, and giving
-/// it another value is a usage error.
+/// it another value is a usage error. With `points`, the table's columns replace their inputs'
+/// specs (and may choose the methods); every other input must then be a constant.
 pub(crate) fn resolve(
     model: &dyn Model,
-    specs: &BTreeMap<String, String>,
+    given: &BTreeMap<String, String>,
     options: &BTreeMap<String, String>,
     search: &InputSpecs,
+    points: Option<&Points>,
 ) -> Result<Resolved> {
     let name = model.name();
-    for given in specs.keys() {
-        if !model.inputs().iter().any(|i| i.name == given.as_str()) {
+    for input_name in given.keys() {
+        if !model.inputs().iter().any(|i| i.name == input_name.as_str()) {
             return Err(SweepError::Request(format!(
-                "the {name} model has no input '{given}'"
+                "the {name} model has no input '{input_name}'"
             )));
         }
     }
@@ -172,7 +271,7 @@ pub(crate) fn resolve(
     let mut texts = Vec::with_capacity(model.inputs().len());
     for input in model.inputs() {
         let searched = search.iter().find(|(n, _)| *n == input.name);
-        let text = match (specs.get(input.name), from_options.get(input.name)) {
+        let text = match (given.get(input.name), from_options.get(input.name)) {
             (Some(_), Some((OptionRole::Shorthand, option, _))) => {
                 return Err(SweepError::Request(format!(
                     "{option} and {} both set {}; give one of them",
@@ -194,10 +293,26 @@ pub(crate) fn resolve(
         .zip(model.inputs())
         .map(|(text, input)| ParamSpec::parse(input, text))
         .collect::<Result<Vec<_>>>()?;
+    let table = match points {
+        Some(points) => Some(table_specs(model, given, points, &texts, &mut specs)?),
+        None => None,
+    };
     let methods = methods_used(model, &specs);
     let mut written = Vec::new();
     for (k, input) in model.inputs().iter().enumerate() {
-        if methods.iter().any(|m| input.read_by(m)) || methods.is_empty() {
+        let read = methods.iter().any(|m| input.read_by(m)) || methods.is_empty();
+        if let Some(table) = table.as_ref().filter(|t| t.column_of(k).is_some()) {
+            if !read {
+                return Err(not_read(
+                    model,
+                    k,
+                    &format!("(a column of {})", table.source),
+                ));
+            }
+            written.push((k, "table".to_string()));
+            continue;
+        }
+        if read {
             written.push((k, specs[k].canonical(input)));
             continue;
         }
@@ -211,6 +326,7 @@ pub(crate) fn resolve(
         specs,
         methods,
         written,
+        table,
     })
 }
 

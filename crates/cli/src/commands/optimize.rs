@@ -20,7 +20,7 @@ use std::path::PathBuf;
 /// The `optimize` subcommand with one sub-subcommand per model.
 pub fn command() -> Command {
     let mut optimize = Command::new("optimize")
-        .about("Multi-objective design optimisation (NSGA-II) of any model: the final front with every column, CSV to stdout, or CSV/MCAP files")
+        .about("Multi-objective design optimisation (NSGA-II) of any model: the final front with every column, CSV to stdout, or CSV/MCAP/Parquet files")
         .subcommand_required(true);
     for model in models::all() {
         optimize = optimize.subcommand(model_command(model.as_ref()));
@@ -83,8 +83,8 @@ fn model_command(model: &dyn Model) -> Command {
         .arg(Arg::new("checkpoint_every").long("checkpoint-every").value_name("K").value_parser(clap::value_parser!(usize)).default_value("10").help("generations between checkpoints"))
         .arg(Arg::new("resume").long("resume").value_name("FILE").value_parser(clap::value_parser!(PathBuf)).help("continue the run whose checkpoint FILE is (same problem; --generations may grow): the same bytes as a run that never stopped"))
         .next_help_heading("Output")
-        .arg(Arg::new("output").short('o').long("output").value_name("FILE").value_parser(clap::value_parser!(PathBuf)).help("write the designs to FILE (.csv, with the hypervolume history in FILE_STEM.hypervolume.csv; or .mcap, both as channels) instead of CSV on stdout (- is stdout)"))
-        .arg(Arg::new("format").long("format").value_name("csv|mcap").help("output format when the extension does not say"))
+        .arg(Arg::new("output").short('o').long("output").value_name("FILE").value_parser(clap::value_parser!(PathBuf)).help("write the designs to FILE (.csv or .parquet, with the hypervolume history in FILE_STEM.hypervolume.csv or .parquet; or .mcap, both as channels) instead of CSV on stdout (- is stdout)"))
+        .arg(Arg::new("format").long("format").value_name("csv|mcap|parquet").help("output format when the extension does not say"))
         .arg(Arg::new("all").long("all").action(ArgAction::SetTrue).conflicts_with("archive").help("write the whole final population (every rank), not only its first front"))
         .arg(Arg::new("archive").long("archive").action(ArgAction::SetTrue).help("write the non-dominated set of every design the run evaluated"))
         .arg(Arg::new("quiet").long("quiet").short('q').action(ArgAction::SetTrue).help("no summary on stderr"))

@@ -230,11 +230,13 @@ impl OptimizePlan {
             specs,
             methods,
             written,
+            ..
         } = resolve(
             model.as_ref(),
             &request.specs,
             &request.options,
             &defaults.search,
+            None,
         )?;
         let mut base = Vec::with_capacity(specs.len());
         let mut variables = Vec::new();

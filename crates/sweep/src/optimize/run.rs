@@ -5,7 +5,10 @@
 //! Destinations: CSV on standard output (the designs only); `-o FILE.csv` (the designs) with
 //! `FILE.hypervolume.csv` beside it; `-o FILE.mcap` with both as the channels
 //! `/hevis/optimize/MODEL/front` (log_time: row + 1 ms) and `/hevis/optimize/MODEL/hypervolume`
-//! (log_time: generation + 1 ms) and the run's settings in the `hevis` metadata record.
+//! (log_time: generation + 1 ms) and the run's settings in the `hevis` metadata record;
+//! `-o FILE.parquet` (the designs, typed as a sweep's Parquet with `rank` an integer column)
+//! with `FILE.hypervolume.parquet` beside it, both carrying the run's settings as key-value
+//! metadata.
 
 use super::checkpoint;
 use super::plan::{OptimizePlan, Selection};
@@ -14,7 +17,8 @@ use crate::error::{Result, SweepError};
 use crate::sink::columns::interrupted;
 use crate::sink::csv::{CsvEncoder, CsvWriter};
 use crate::sink::mcap::{McapEncoder, McapWriter, NANOS_PER_INDEX};
-use crate::sink::series::{mcap_to_stdout, Field, Table};
+use crate::sink::parquet::{write_fields, ColumnKind, ParquetEncoder, ParquetWriter};
+use crate::sink::series::{mcap_to_stdout, parquet_to_stdout, Field, Table};
 use crate::sink::{AtomicFile, Block, BlockWriter, Encoder, ExtraColumn, Format};
 use hevis_model::{format_float, Status};
 use hevis_optimize::{
@@ -54,7 +58,7 @@ pub const HYPERVOLUME_COLUMNS: [&str; 3] = ["generation", "evaluations", "hyperv
 pub enum OptimizeDestination {
     /// CSV on standard output.
     Stdout,
-    /// A `.csv` or `.mcap` file.
+    /// A `.csv`, `.mcap` or `.parquet` file.
     File(PathBuf),
 }
 
@@ -63,7 +67,7 @@ pub enum OptimizeDestination {
 pub struct OptimizeOptions {
     /// Where the designs go.
     pub destination: OptimizeDestination,
-    /// `csv` or `mcap` when the extension does not say.
+    /// `csv`, `mcap` or `parquet` when the extension does not say.
     pub format: Option<String>,
     /// Worker threads (all cores when `None`).
     pub threads: Option<usize>,
@@ -207,7 +211,8 @@ pub fn run(
         OptimizeDestination::File(path) => Format::resolve(options.format.as_deref(), Some(path))?,
         OptimizeDestination::Stdout => match Format::resolve(options.format.as_deref(), None)? {
             Format::Csv => Format::Csv,
-            _ => return Err(mcap_to_stdout()),
+            Format::Mcap => return Err(mcap_to_stdout()),
+            Format::Parquet => return Err(parquet_to_stdout()),
         },
     };
     let Solved {
@@ -222,7 +227,10 @@ pub fn run(
         (OptimizeDestination::File(path), Format::Mcap) => {
             write_mcap(path, plan, &designs, &history, &outcome)?
         }
-        (OptimizeDestination::File(path), _) => {
+        (OptimizeDestination::File(path), Format::Parquet) => {
+            write_parquet(path, plan, &designs, &history, &outcome)?
+        }
+        (OptimizeDestination::File(path), Format::Csv) => {
             let sidecar = hypervolume_path(path);
             let mut history_file = AtomicFile::create(&sidecar)?;
             write_history_csv(history_file.file(), &history)
@@ -390,7 +398,7 @@ fn join(values: &[f64]) -> String {
         .join(",")
 }
 
-/// The run's settings, as the `hevis` metadata record of its MCAP file holds them.
+/// The run's settings, as the MCAP `hevis` record and the Parquet key-value metadata carry them.
 pub fn metadata(plan: &OptimizePlan, outcome: &OptimizeOutcome) -> BTreeMap<String, String> {
     let objectives: Vec<String> = plan
         .objectives
@@ -434,6 +442,42 @@ pub fn metadata(plan: &OptimizePlan, outcome: &OptimizeOutcome) -> BTreeMap<Stri
             plan.config.generations.to_string(),
         ),
     ])
+}
+
+fn write_parquet(
+    path: &Path,
+    plan: &OptimizePlan,
+    designs: &Block,
+    history: &[[f64; 3]],
+    outcome: &OptimizeOutcome,
+) -> Result<()> {
+    let metadata = metadata(plan, outcome);
+    let layout = plan.layout.clone().with_extras(&EXTRA_COLUMNS);
+    let sidecar = hypervolume_path(path).with_extension("parquet");
+    let rows: Vec<Vec<Field>> = history
+        .iter()
+        .map(|row| row.iter().map(|&v| Field::Number(v)).collect())
+        .collect();
+    let history_columns = [
+        (HYPERVOLUME_COLUMNS[0], ColumnKind::Whole),
+        (HYPERVOLUME_COLUMNS[1], ColumnKind::Whole),
+        (HYPERVOLUME_COLUMNS[2], ColumnKind::Float),
+    ];
+    // The front is committed only after its history is, so a front never lacks one.
+    write_fields(
+        AtomicFile::create(&sidecar)?,
+        &history_columns,
+        &rows,
+        &metadata,
+    )?;
+    let mut writer = ParquetWriter::for_layout(
+        AtomicFile::create(path)?,
+        plan.model.as_ref(),
+        &layout,
+        &metadata,
+    )?;
+    writer.append(ParquetEncoder::new(layout).encode(designs))?;
+    writer.close()
 }
 
 fn write_mcap(
