@@ -52,6 +52,9 @@ pub struct Image {
     pub bytes: Vec<u8>,
 }
 
+/// A contour line segment between two points.
+type Segment = [(f64, f64); 2];
+
 struct Series {
     label: Option<String>,
     pts: Vec<(f64, f64)>,
@@ -69,7 +72,7 @@ enum Body {
     Heat {
         grid: Grid,
         values: Vec<f64>,
-        contours: Vec<(String, Vec<[(f64, f64); 2]>)>,
+        contours: Vec<(String, Vec<Segment>)>,
         best: Option<(f64, f64, String)>,
     },
     Points {
@@ -248,12 +251,7 @@ fn plan(table: &Table, spec: &PlotSpec) -> Result<Job, Error> {
                     for (col, level) in &spec.contours {
                         let v = t.numeric(col)?;
                         let cv: Vec<f64> = grid.cells.iter().map(|r| v[r.unwrap_or(0)]).collect();
-                        let label = match axis_label(col).rsplit_once(" (") {
-                            Some((n, u)) => {
-                                format!("{n} = {} {}", format_value(*level), &u[..u.len() - 1])
-                            }
-                            None => format!("{} = {}", axis_label(col), format_value(*level)),
-                        };
+                        let label = named_value(col, *level);
                         contours.push((label, contour_segments(&grid, &cv, *level)));
                     }
                     let best = best_cell(&grid, &values, spec, x, y);
@@ -362,15 +360,21 @@ fn best_cell(
         x[r],
         y[r],
         format!(
-            "best: {} = {} at {} = {}, {} = {}",
-            c,
-            format_value(values[best?]),
-            spec.x,
-            format_value(x[r]),
-            spec.y[0],
-            format_value(y[r])
+            "best: {} at {}, {}",
+            named_value(c, values[best?]),
+            named_value(&spec.x, x[r]),
+            named_value(&spec.y[0], y[r])
         ),
     ))
+}
+
+/// "force variation = 773.6 N" from `force_variation_N` and 773.6.
+fn named_value(col: &str, v: f64) -> String {
+    let label = axis_label(col);
+    match label.strip_suffix(')').and_then(|l| l.rsplit_once(" (")) {
+        Some((name, unit)) => format!("{name} = {} {unit}", format_value(v)),
+        None => format!("{label} = {}", format_value(v)),
+    }
 }
 
 /// Viridis, by linear interpolation between eight of its colours.
