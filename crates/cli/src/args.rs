@@ -42,6 +42,8 @@ pub enum Command {
     Force(ForceArgs),
     /// Merge sweep shards (with their manifests) into the table an unsharded run writes.
     Merge(MergeArgs),
+    /// Draw a table hevis wrote (CSV) as a line plot, heat map, scatter or front, to SVG or PNG.
+    Plot(PlotArgs),
     /// Time-domain simulations.
     #[command(subcommand)]
     Simulate(SimulateCommand),
@@ -128,6 +130,91 @@ pub struct MergeArgs {
     /// The shard files; each needs its FILE.manifest.json beside it.
     #[arg(required = true)]
     pub shards: Vec<PathBuf>,
+}
+
+/// Arguments of `hevis plot`: the flags map one to one onto `hevis_plot::PlotSpec`.
+#[derive(Debug, Args)]
+#[command(
+    after_help = "Examples:\n  hevis plot sweep.csv --x b_over_a --y d_over_c --color force_variation_N --where e_mm=20 --contour force0_N=600 -o map.png\n  hevis plot front.csv --x ride_comfort --y road_holding --color power_W --highlight 3 -o front.svg\n  hevis plot bode.csv --x freq_hz --y transmissibility --group controller --logx --logy -o bode.svg"
+)]
+pub struct PlotArgs {
+    /// The table (CSV written by hevis).
+    pub file: PathBuf,
+    /// Output picture, SVG or PNG by its extension.
+    #[arg(short = 'o', long = "output")]
+    pub output: PathBuf,
+    /// Horizontal axis column.
+    #[arg(long)]
+    pub x: String,
+    /// Vertical axis column (repeat for several lines).
+    #[arg(long, required = true)]
+    pub y: Vec<String>,
+    /// Colour column: a heat map when the rows fill a grid of --x and --y, else a scatter.
+    #[arg(long)]
+    pub color: Option<String>,
+    /// One line per value of this column.
+    #[arg(long)]
+    pub group: Option<String>,
+    /// The view: auto (heat map, scatter, front or line from the columns), line, heatmap,
+    /// scatter or front.
+    #[arg(long, value_enum, default_value = "auto")]
+    pub kind: PlotKind,
+    /// Logarithmic horizontal axis.
+    #[arg(long)]
+    pub logx: bool,
+    /// Logarithmic vertical axis.
+    #[arg(long)]
+    pub logy: bool,
+    /// Hold a column at one value, COL=VALUE (repeatable).
+    #[arg(long = "where", value_name = "COL=VALUE")]
+    pub wheres: Vec<String>,
+    /// A contour line on a heat map, COL=VALUE (repeatable), e.g. force0_N=600.
+    #[arg(long, value_name = "COL=VALUE")]
+    pub contour: Vec<String>,
+    /// Rows to mark on a scatter or front (0 = the file's first data row).
+    #[arg(long, value_name = "ROW", num_args = 1..)]
+    pub highlight: Vec<usize>,
+    /// Which heat-map cell is marked as the best: max, min or none.
+    #[arg(long, value_enum, default_value = "max")]
+    pub best: PlotBest,
+    /// Title over the plot.
+    #[arg(long)]
+    pub title: Option<String>,
+    /// Width in pixels.
+    #[arg(long, default_value_t = 800)]
+    pub width: u32,
+    /// Height in pixels.
+    #[arg(long, default_value_t = 600)]
+    pub height: u32,
+    /// Dots per inch: text and lines scale with dpi/100.
+    #[arg(long, default_value_t = 100.0)]
+    pub dpi: f64,
+}
+
+/// `--kind` of `hevis plot`.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum PlotKind {
+    /// Chosen from the columns.
+    Auto,
+    /// Lines of --y over --x.
+    Line,
+    /// Grid cells coloured by --color.
+    Heatmap,
+    /// Points.
+    Scatter,
+    /// An optimize file's points, dominated rows faint.
+    Front,
+}
+
+/// `--best` of `hevis plot`.
+#[derive(Debug, Clone, Copy, ValueEnum)]
+pub enum PlotBest {
+    /// The largest colour value.
+    Max,
+    /// The smallest colour value.
+    Min,
+    /// No mark.
+    None,
 }
 
 /// `hevis fit ...`

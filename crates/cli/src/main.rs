@@ -61,6 +61,7 @@ fn run(command: &Command, out: &mut impl Write, err: &mut impl Write) -> anyhow:
             hevis_sweep::merge::merge(&a.output, &a.shards)?;
             Ok(())
         }
+        Command::Plot(a) => commands::plot::run(a, err),
         Command::Simulate(SimulateCommand::Bump(a)) => {
             commands::simulate::bump_command(a, out, err)
         }

@@ -7,6 +7,7 @@ pub mod fit;
 pub mod force;
 pub mod kernel;
 pub mod optimize;
+pub mod plot;
 pub mod simulate;
 pub mod suspension;
 pub mod sweep;
