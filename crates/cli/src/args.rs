@@ -155,8 +155,8 @@ pub struct PlotArgs {
     /// One line per value of this column.
     #[arg(long)]
     pub group: Option<String>,
-    /// The view: auto (heat map, scatter, front or line from the columns), line, heatmap,
-    /// scatter or front.
+    /// The view: auto (heat map, scatter, front or line from the columns), line, path (rows in
+    /// file order: loops, time series), heatmap, scatter or front.
     #[arg(long, value_enum, default_value = "auto")]
     pub kind: PlotKind,
     /// Logarithmic horizontal axis.
@@ -196,8 +196,10 @@ pub struct PlotArgs {
 pub enum PlotKind {
     /// Chosen from the columns.
     Auto,
-    /// Lines of --y over --x.
+    /// Lines of --y over --x, sorted by x.
     Line,
+    /// Lines through the rows in file order (force loops, time series).
+    Path,
     /// Grid cells coloured by --color.
     Heatmap,
     /// Points.

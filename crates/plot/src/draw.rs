@@ -179,7 +179,7 @@ fn plan(table: &Table, spec: &PlotSpec) -> Result<Job, Error> {
     let y = ys[0];
     let mut cbar = None;
     let body = match kind {
-        Kind::Line | Kind::Auto => {
+        Kind::Line | Kind::Path | Kind::Auto => {
             let groups: Vec<(Option<String>, Vec<usize>)> = match &spec.group {
                 None => vec![(None, (0..t.len()).collect())],
                 Some(g) => {
@@ -201,8 +201,10 @@ fn plan(table: &Table, spec: &PlotSpec) -> Result<Job, Error> {
                         .map(|&r| (x[r], yv[r]))
                         .filter(|(a, b)| a.is_finite() && b.is_finite())
                         .collect();
-                    pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-                    if pts.windows(2).any(|w| w[0].0 == w[1].0) {
+                    if kind != Kind::Path {
+                        pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+                    }
+                    if kind != Kind::Path && pts.windows(2).any(|w| w[0].0 == w[1].0) {
                         let mut except: Vec<&str> = vec![spec.x.as_str()];
                         except.extend(spec.y.iter().map(String::as_str));
                         except.extend(spec.group.as_deref());

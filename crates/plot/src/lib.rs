@@ -84,8 +84,10 @@ pub enum Kind {
     /// (a `rank` column, one `y`) and a line plot otherwise.
     #[default]
     Auto,
-    /// Lines of `y` over `x`.
+    /// Lines of `y` over `x`, sorted by `x`; rows sharing an `x` are an ambiguous slice.
     Line,
+    /// Lines through the rows in file order (force loops, time series): `x` may repeat.
+    Path,
     /// Cells of a grid sweep coloured by `color`.
     Heatmap,
     /// Points, coloured by `color` when it is set.

@@ -386,3 +386,22 @@ fn write_plot_leaves_no_file_on_error_and_writes_by_extension() {
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn a_force_loop_is_a_path_in_file_order() {
+    let p = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/hydraulic_loop_10hz_4mm.csv");
+    let t = Table::read_csv(&p).unwrap();
+    let spec = PlotSpec {
+        x: "displacement_mm".into(),
+        y: vec!["force_N".into()],
+        ..PlotSpec::default()
+    };
+    let spec = PlotSpec {
+        kind: Kind::Path,
+        ..spec
+    };
+    let s = svg(&t, &spec);
+    assert_eq!(series_lines(&s), 1);
+    let tx = trimmed(&s);
+    assert!(has(&tx, "displacement (mm)") && has(&tx, "force (N)"));
+}

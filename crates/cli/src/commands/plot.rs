@@ -42,6 +42,7 @@ pub fn run(a: &PlotArgs, err: &mut impl Write) -> anyhow::Result<()> {
         kind: match a.kind {
             PlotKind::Auto => Kind::Auto,
             PlotKind::Line => Kind::Line,
+            PlotKind::Path => Kind::Path,
             PlotKind::Heatmap => Kind::Heatmap,
             PlotKind::Scatter => Kind::Scatter,
             PlotKind::Front => Kind::Front,
