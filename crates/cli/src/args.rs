@@ -43,7 +43,7 @@ pub enum Command {
     /// Merge sweep shards (with their manifests) into the table an unsharded run writes.
     Merge(MergeArgs),
     /// Draw a table hevis wrote (CSV) as a line plot, heat map, scatter or front, to SVG or PNG.
-    Plot(PlotArgs),
+    Plot(Box<PlotArgs>),
     /// Time-domain simulations.
     #[command(subcommand)]
     Simulate(SimulateCommand),

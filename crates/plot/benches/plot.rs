@@ -57,8 +57,8 @@ fn bench(c: &mut Criterion) {
             .iter()
             .map(|n| t.numeric(n).expect("column"))
             .collect();
-        for r in 0..t.len() {
-            writeln!(f, "{},{},{}", cols[0][r], cols[1][r], cols[2][r]).expect("write");
+        for ((a, b), c) in cols[0].iter().zip(cols[1]).zip(cols[2]) {
+            writeln!(f, "{a},{b},{c}").expect("write");
         }
     }
     g.bench_function("csv_read_and_heatmap_png_1e6_rows", |b| {
