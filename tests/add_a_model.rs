@@ -117,6 +117,7 @@ fn a_new_model_sweeps_like_every_other() {
         threads: Some(2),
         progress: false,
         quiet: true,
+        cancel: None,
     };
     run(&plan, &options, &|_| None, &mut std::io::sink()).expect("the run");
     let text = std::fs::read_to_string(&path).unwrap();

@@ -12,14 +12,23 @@ use clap::{Arg, ArgMatches, Args, Command, FromArgMatches};
 use hevis_model::{Input, InputKind, ModelOption};
 use std::collections::BTreeMap;
 
-/// The flag of `input`: `--name-with-dashes` (and its aliases), help with the default.
+/// The flag of `input`: `--name-with-dashes` (and its aliases), help with the default and,
+/// for a number, the values its domain admits (`[allowed: in (0, 10000]]`; the upper bound of a
+/// quantity with none in physics is one that keeps the arithmetic finite,
+/// `hevis_model::bounds`).
 pub fn input_arg(input: &Input, value_name: &'static str) -> Arg {
+    let allowed = match input.kind {
+        InputKind::Number(domain) if domain.describe() != "finite" => {
+            format!(" [allowed: {}]", domain.describe())
+        }
+        _ => String::new(),
+    };
     let mut arg = Arg::new(input.name)
         .long(input.flag().trim_start_matches("--").to_string())
         .value_name(value_name)
         .allow_hyphen_values(true)
         .help(format!(
-            "{} [default: {}]",
+            "{} [default: {}]{allowed}",
             input.help,
             input.default_shown()
         ));

@@ -5,7 +5,8 @@
 //!
 //! Exit status: 0 on success (also when a reader of standard output stops reading, `| head`),
 //! 2 for usage errors (malformed flags or specs, invalid geometry, unreadable inputs), 1 for
-//! anything else (an output that cannot be written).
+//! anything else (an output that cannot be written); a sweep stopped by SIGINT, SIGTERM or
+//! SIGHUP exits with 130, 143 or 129 after one line on what is complete ([`signals`]).
 #![deny(missing_docs)]
 
 pub mod args;
@@ -13,6 +14,7 @@ pub mod commands;
 pub mod error;
 pub mod flags;
 pub mod models;
+pub mod signals;
 pub mod spec;
 
 pub use error::UsageError;

@@ -4,7 +4,9 @@ use clap::FromArgMatches;
 use hevis_cli::args::{Cli, Command, FitCommand, KernelCommand, OptimizeCommand, SimulateCommand};
 use hevis_cli::commands;
 use hevis_cli::error::{outcome, Outcome};
+use hevis_cli::signals::{self, Signals};
 use hevis_cli::UsageError;
+use hevis_sweep::SweepError;
 use std::io::Write;
 use std::process::ExitCode;
 
@@ -12,9 +14,17 @@ fn main() -> ExitCode {
     let matches = commands::command().get_matches();
     let mut err = std::io::stderr();
     // The sweep writes stdout from its worker pool; the other commands hold the lock here.
+    let mut signals = None;
     let result = match matches.subcommand() {
         Some(("sweep", sweep)) => match sweep.subcommand() {
-            Some((model, flags)) => commands::sweep::run_command(model, flags, &mut err),
+            Some((model, flags)) => match Signals::install() {
+                Ok(installed) => {
+                    let flag = installed.flag();
+                    signals = Some(installed);
+                    commands::sweep::run_cancellable(model, flags, Some(flag), &mut err)
+                }
+                Err(e) => Err(anyhow::anyhow!("installing the signal handlers: {e}")),
+            },
             None => {
                 Err(UsageError::new("hevis sweep needs a model (try hevis sweep --help)").into())
             }
@@ -30,6 +40,11 @@ fn main() -> ExitCode {
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
+        Err(e) if interrupted(&e) => {
+            let signal = signals.as_ref().and_then(Signals::received).unwrap_or(2);
+            eprintln!("interrupted by {}: {e:#}", signals::name(signal));
+            ExitCode::from((128 + signal) as u8)
+        }
         Err(e) => match outcome(&e) {
             Outcome::ReaderGone => ExitCode::SUCCESS,
             Outcome::Usage => {
@@ -42,6 +57,16 @@ fn main() -> ExitCode {
             }
         },
     }
+}
+
+/// Whether a run stopped on a signal.
+fn interrupted(e: &anyhow::Error) -> bool {
+    e.chain().any(|cause| {
+        matches!(
+            cause.downcast_ref::<SweepError>(),
+            Some(SweepError::Interrupted { .. })
+        )
+    })
 }
 
 fn run(command: &Command, out: &mut impl Write, err: &mut impl Write) -> anyhow::Result<()> {

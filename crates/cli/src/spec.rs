@@ -224,6 +224,11 @@ pub fn read_bh_table(flag: &str, path: &Path) -> Result<BhCurve, UsageError> {
     let shown = path.display();
     let text = std::fs::read_to_string(path)
         .map_err(|e| UsageError(format!("{flag}: bh={shown}: cannot read: {e}")))?;
+    parse_bh_table(flag, &shown.to_string(), &text)
+}
+
+/// The B-H curve of a table's text (the format of [`read_bh_table`]), named `shown` in messages.
+pub fn parse_bh_table(flag: &str, shown: &str, text: &str) -> Result<BhCurve, UsageError> {
     let (mut h, mut b) = (Vec::new(), Vec::new());
     for (k, raw) in text.lines().enumerate() {
         let line = raw.split('#').next().unwrap_or("").trim();

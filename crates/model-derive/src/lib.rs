@@ -476,15 +476,17 @@ fn outputs(input: &DeriveInput) -> syn::Result<Tokens> {
             }
         });
         let help = doc(&field.attrs);
+        let (optional, inner) = option_inner(&field.ty);
+        let finite = !optional;
         table.push(quote! {
             ::hevis_model::Output {
                 name: #column,
                 help: #help,
                 unit: #unit,
                 methods: &[#(#methods),*],
+                finite: #finite,
             }
         });
-        let (optional, inner) = option_inner(&field.ty);
         let whole = !matches!(kind(inner), Kind::Number);
         let to_column = |v: Tokens| -> Tokens {
             if whole {

@@ -77,6 +77,17 @@ impl Domain {
         }
     }
 
+    /// `(0, max]`: a positive quantity with an upper bound (for one with no physical bound,
+    /// a bound that keeps a model's arithmetic finite).
+    pub const fn positive_up_to(max: f64) -> Domain {
+        Domain::open_closed(0.0, max)
+    }
+
+    /// `[0, max]`.
+    pub const fn non_negative_up_to(max: f64) -> Domain {
+        Domain::closed(0.0, max)
+    }
+
     /// The same interval restricted to whole numbers.
     pub const fn integers(self) -> Domain {
         Domain {

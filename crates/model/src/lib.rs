@@ -58,8 +58,10 @@
 // The derive macros name `::hevis_model`; this lets the crate use them on itself.
 extern crate self as hevis_model;
 
+pub mod bounds;
 pub mod choice;
 pub mod domain;
+pub mod finite;
 pub mod number;
 pub mod status;
 pub mod study;
@@ -68,7 +70,8 @@ pub mod units;
 
 pub use choice::Choice;
 pub use domain::Domain;
-pub use number::format_float;
+pub use finite::finite_or_said;
+pub use number::{format_float, format_message};
 pub use status::Status;
 pub use study::{
     check_order, default_row, model, validate, InputSpecs, Inputs, Model, ModelOption, Observer,
@@ -100,7 +103,9 @@ pub use hevis_model_derive::Inputs;
 /// `#[derive(Outputs)]`: the table of a model's results from a struct, and its `Default` (every
 /// result empty; do not derive `Default` too). Field attributes,
 /// `#[output(...)]`: `unit`, `name`, `methods` as for inputs. Field types: `f64` (NaN is
-/// empty), `Option<f64>`, `usize`, `Option<usize>`.
+/// empty), `Option<f64>`, `usize`, `Option<usize>`. The type is the promise: a plain `f64` or
+/// whole number is finite on every `ok` row of a method that gives it, an `Option` may be
+/// empty, and no row that is not failed carries an infinity ([`finite_or_said`]).
 pub use hevis_model_derive::Outputs;
 
 /// `#[derive(Choice)]` on a fieldless enum: its variants are the choice's names, in order (kebab

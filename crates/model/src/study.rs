@@ -159,7 +159,9 @@ pub trait Model: Send + Sync {
     fn options(&self) -> &[ModelOption];
     /// The `below` rules, then the model's own check, on one row.
     fn check(&self, inputs: &[f64]) -> Result<(), String>;
-    /// Evaluates one row; `outputs` is pre-filled with NaN.
+    /// Evaluates one row; `outputs` is pre-filled with NaN. [`Typed`] holds every row to the
+    /// output table's promise (a non-finite promised result is a failed row naming it); a model
+    /// written by hand should call [`crate::finite_or_said`] likewise.
     fn evaluate(&self, inputs: &[f64], outputs: &mut [f64]) -> Status;
     /// Design points per unit of parallel work at this row.
     fn block_rows(&self, inputs: &[f64]) -> u64;
@@ -230,11 +232,17 @@ impl<S: Study> Model for Typed<S> {
             .check(&S::Inputs::from_row(inputs), &S::Inputs::flags(inputs))
     }
 
+    /// Evaluates the study and holds the row to its output table's promise
+    /// ([`crate::finite_or_said`]).
     fn evaluate(&self, inputs: &[f64], outputs: &mut [f64]) -> Status {
         let mut results = S::Outputs::default();
         let status = self.0.evaluate(&S::Inputs::from_row(inputs), &mut results);
         results.write_row(outputs);
-        status
+        let method = S::Inputs::METHOD.map(|m| {
+            let names = S::Inputs::table()[m].choices();
+            names[(inputs[m] as usize).min(names.len() - 1)]
+        });
+        crate::finite::finite_or_said(S::Outputs::TABLE, method, outputs, status)
     }
 
     fn block_rows(&self, inputs: &[f64]) -> u64 {

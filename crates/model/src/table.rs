@@ -161,6 +161,10 @@ pub struct Output {
     pub unit: Unit,
     /// The methods that give this output; empty: every method.
     pub methods: &'static [&'static str],
+    /// Whether the model promises this output finite on every `ok` row of a method that gives
+    /// it: `true` for a plain `f64` or whole-number field, `false` for an `Option`, which may
+    /// be empty ([`crate::finite_or_said`] holds a model to it).
+    pub finite: bool,
 }
 
 impl Output {

@@ -16,10 +16,20 @@
 use crate::evaluate;
 use crate::params::{Band, Conditions, Preset, QuarterCar, Road, RoadClass};
 use crate::response::bode;
+use hevis_model::bounds::{
+    ANGULAR_FREQUENCY_RAD_S, DAMPING_N_S_PER_M, FREQUENCY_HZ, MASS_KG, RATIO, RESISTANCE_OHM,
+    SPEED_M_S, STIFFNESS_N_PER_M, TIME_S,
+};
 use hevis_model::{
     format_float, Choice, Domain, InputSpecs, Inputs, ModelOption, OptionRole, Outputs, Status,
     Study,
 };
+
+/// Machine constants k_v: 1e6 V s/m (the thesis's design has 198); with no physical bound,
+/// one that keeps the objectives' arithmetic finite.
+const MACHINE_CONSTANT_V_S_PER_M: f64 = 1e6;
+/// Road-roughness coefficients G_r: 1 m (ISO 8608 class H is about 5e-4 m).
+const ROAD_COEFFICIENT_M: f64 = 1.0;
 
 /// The columns of eq 4.18's design vector `(k_s, c_s, R_c, k_v)`: the first four of
 /// [`CarInputs`].
@@ -34,7 +44,7 @@ pub struct CarInputs {
         unit = "N/m",
         name = "ks",
         default = QuarterCar::default().spring_stiffness,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(STIFFNESS_N_PER_M)
     )]
     pub spring_stiffness: f64,
     /// hydraulic damping c_s (N s/m)
@@ -42,7 +52,7 @@ pub struct CarInputs {
         unit = "N s/m",
         name = "cs",
         default = QuarterCar::default().hydraulic_damping,
-        domain = Domain::NON_NEGATIVE
+        domain = Domain::non_negative_up_to(DAMPING_N_S_PER_M)
     )]
     pub hydraulic_damping: f64,
     /// coil resistance R_c (ohm)
@@ -50,7 +60,7 @@ pub struct CarInputs {
         unit = "ohm",
         name = "rc",
         default = QuarterCar::default().coil_resistance,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(RESISTANCE_OHM)
     )]
     pub coil_resistance: f64,
     /// machine constant k_v (V s/m); 0 is the conventional suspension
@@ -58,7 +68,7 @@ pub struct CarInputs {
         unit = "V s/m",
         name = "kv",
         default = QuarterCar::default().machine_constant,
-        domain = Domain::NON_NEGATIVE
+        domain = Domain::non_negative_up_to(MACHINE_CONSTANT_V_S_PER_M)
     )]
     pub machine_constant: f64,
     /// sprung mass m_s (kg)
@@ -66,7 +76,7 @@ pub struct CarInputs {
         unit = "kg",
         name = "ms",
         default = QuarterCar::default().sprung_mass,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(MASS_KG)
     )]
     pub sprung_mass: f64,
     /// unsprung mass m_u (kg)
@@ -74,7 +84,7 @@ pub struct CarInputs {
         unit = "kg",
         name = "mu",
         default = QuarterCar::default().unsprung_mass,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(MASS_KG)
     )]
     pub unsprung_mass: f64,
     /// tyre stiffness k_t (N/m)
@@ -82,14 +92,14 @@ pub struct CarInputs {
         unit = "N/m",
         name = "kt",
         default = QuarterCar::default().tyre_stiffness,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(STIFFNESS_N_PER_M)
     )]
     pub tyre_stiffness: f64,
     /// load resistance as a ratio of the coil resistance, R_l / R_c
     #[input(
         name = "rl_ratio",
         default = QuarterCar::default().load_ratio,
-        domain = Domain::NON_NEGATIVE
+        domain = Domain::non_negative_up_to(RATIO)
     )]
     pub load_ratio: f64,
     /// coil time constant alpha = L_c / R_c (s)
@@ -97,7 +107,7 @@ pub struct CarInputs {
         unit = "s",
         name = "alpha",
         default = QuarterCar::default().coil_time_constant,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(TIME_S)
     )]
     pub coil_time_constant: f64,
 }
@@ -195,7 +205,7 @@ pub struct SuspensionInputs {
         name = "speed_m_s",
         alias = "speed",
         default = Conditions::default().speed,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(SPEED_M_S)
     )]
     pub speed: f64,
     /// ISO 8608 road class A-H (G_r = pi G_d(n0) n0^2), or none to use --road-gr
@@ -206,7 +216,7 @@ pub struct SuspensionInputs {
         unit = "m",
         name = "road_gr",
         default = default_road_coefficient(),
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(ROAD_COEFFICIENT_M)
     )]
     pub road_gr: f64,
     /// lower edge of the RMS band (rad/s)
@@ -214,7 +224,7 @@ pub struct SuspensionInputs {
         unit = "rad/s",
         name = "band_lo_rad_s",
         default = Conditions::default().band.lo,
-        domain = Domain::NON_NEGATIVE,
+        domain = Domain::non_negative_up_to(ANGULAR_FREQUENCY_RAD_S),
         below = band_hi
     )]
     pub band_lo: f64,
@@ -371,7 +381,7 @@ pub struct BodeInputs {
     #[input(flatten)]
     pub car: CarInputs,
     /// excitation frequency (Hz)
-    #[input(unit = "Hz", default = "log:0.1:100:61", domain = Domain::POSITIVE)]
+    #[input(unit = "Hz", default = "log:0.1:100:61", domain = Domain::positive_up_to(FREQUENCY_HZ))]
     pub freq: f64,
 }
 

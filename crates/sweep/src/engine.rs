@@ -6,6 +6,13 @@
 //! then handed to the writer in index order on the calling thread. Nothing a task computes
 //! depends on which thread ran it or when, so the bytes written are the same for any thread
 //! count.
+//!
+//! A run may carry a cancellation flag ([`Run::cancel`], set by whoever owns the process: the
+//! CLI on a signal). The engine looks at it before each block and between groups: once it is
+//! set, no further block is evaluated, nothing more is written, and [`execute`] returns
+//! [`SweepError::Interrupted`] without finishing the writer, so a file's temporary copy is
+//! removed and the target is not created. The engine itself installs no handler and keeps no
+//! process-wide state.
 
 use crate::design::Design;
 use crate::error::{Result, SweepError};
@@ -13,6 +20,7 @@ use crate::sink::{Block, BlockWriter, Encoder};
 use hevis_model::{Model, Observer, BLOCK_ROWS};
 use rayon::prelude::*;
 use std::ops::Range;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// What to run.
 pub struct Run<'a> {
@@ -24,6 +32,27 @@ pub struct Run<'a> {
     pub range: Range<u64>,
     /// Whether to draw a progress bar on stderr.
     pub progress: bool,
+    /// Set to stop the run at the next block (`None`: run to the end).
+    pub cancel: Option<&'a AtomicBool>,
+}
+
+impl Run<'_> {
+    /// Whether the run has been cancelled.
+    pub fn cancelled(&self) -> bool {
+        self.cancel.is_some_and(|c| c.load(Ordering::Relaxed))
+    }
+}
+
+/// The error of a cancelled run that wrote `written` of its `total` rows; the caller says
+/// what that leaves (a file's rows are gone with its temporary copy, a stream's stay).
+fn interrupted_after(written: u64, total: u64) -> SweepError {
+    SweepError::Interrupted {
+        done: format!("the first {written} of {total} rows"),
+    }
+}
+
+fn interrupted() -> SweepError {
+    interrupted_after(0, 0)
 }
 
 /// Checks every design point of the run against the model's cross-input rules before anything
@@ -33,15 +62,22 @@ pub fn check(run: &Run) -> Result<()> {
     let failure = (run.range.start..run.range.end)
         .into_par_iter()
         .find_map_first(|index| {
+            if run.cancelled() {
+                return Some((index, None));
+            }
             let mut values = vec![0.0; n_inputs];
             run.design.point(index, &mut values);
             run.model
                 .check(&values)
                 .err()
-                .map(|message| (index, message))
+                .map(|message| (index, Some(message)))
         });
+    if run.cancelled() {
+        return Err(interrupted());
+    }
     match failure {
-        Some((index, message)) => Err(SweepError::Point { index, message }),
+        Some((index, Some(message))) => Err(SweepError::Point { index, message }),
+        Some((_, None)) => Err(interrupted()),
         None => Ok(()),
     }
 }
@@ -71,7 +107,9 @@ pub fn execute<E: Encoder>(
                     values: vec![f64::NAN; rows * width],
                     status: Vec::with_capacity(rows),
                 };
-                for (r, index) in (first..last).enumerate() {
+                // A cancelled run's blocks are never written: skip their work.
+                let rows = if run.cancelled() { 0 } else { rows };
+                for (r, index) in (first..first + rows as u64).enumerate() {
                     let row = &mut block.values[r * width..(r + 1) * width];
                     let (inputs, outputs) = row.split_at_mut(n_inputs);
                     run.design.point(index, inputs);
@@ -86,6 +124,7 @@ pub fn execute<E: Encoder>(
     // writing (half a gigabyte of CSV for a million points) does not leave the cores idle.
     let mut pending: Vec<(Block, E::Encoded)> = Vec::new();
     let mut start = run.range.start;
+    let mut rows_written = 0u64;
     loop {
         let end = (start + group).min(run.range.end);
         let mut next = None;
@@ -93,6 +132,7 @@ pub fn execute<E: Encoder>(
         let observe_now = observer.as_deref_mut();
         let write_now = writer.as_mut();
         let previous = std::mem::take(&mut pending);
+        let previous_rows: u64 = previous.iter().map(|(b, _)| b.rows() as u64).sum();
         rayon::in_place_scope(|scope| {
             if start < end {
                 scope.spawn(|_| next = Some(evaluate(start, end)));
@@ -100,6 +140,10 @@ pub fn execute<E: Encoder>(
             written = write_group(previous, n_inputs, write_now, observe_now);
         });
         written?;
+        rows_written += previous_rows;
+        if run.cancelled() {
+            return Err(interrupted_after(rows_written, total));
+        }
         if let Some(bar) = &bar {
             bar.set_position(start - run.range.start);
         }
@@ -150,6 +194,9 @@ fn block_rows(run: &Run) -> u64 {
         .map_init(
             || vec![0.0; n_inputs],
             |values, index| {
+                if run.cancelled() {
+                    return BLOCK_ROWS;
+                }
                 run.design.point(index, values);
                 run.model.block_rows(values)
             },

@@ -57,13 +57,29 @@ pub enum SweepError {
     /// A file in a format hevis writes that does not read back (a damaged MCAP shard).
     #[error("{0}")]
     Format(String),
+    /// An output another process is writing (it holds the lock).
+    #[error("{0}")]
+    Locked(String),
+    /// The run was cancelled (a signal) before it was complete; its temporary files are gone.
+    #[error("{done}")]
+    Interrupted {
+        /// What is complete: for a file, that none was written; for an output directory, its
+        /// shards that are complete and valid (a rerun resumes from them).
+        done: String,
+    },
 }
 
 impl SweepError {
     /// Whether the user's request is at fault (the CLI exits with status 2), as opposed to a
     /// failure of the machine or the file system during the run.
     pub fn is_usage(&self) -> bool {
-        !matches!(self, SweepError::Io { .. } | SweepError::BrokenPipe)
+        !matches!(
+            self,
+            SweepError::Io { .. }
+                | SweepError::BrokenPipe
+                | SweepError::Locked(_)
+                | SweepError::Interrupted { .. }
+        )
     }
 
     /// An I/O failure with what was being done.

@@ -16,7 +16,9 @@
 //!   when complete, or CSV to standard output ([`sink`]), and time series and small tables for
 //!   the commands that are not sweeps ([`sink::series`]);
 //! - splits a sweep into contiguous shards with manifests, and merges or resumes them
-//!   ([`shard`], [`merge`]); [`run`] puts it together for a destination.
+//!   ([`shard`], [`merge`]), one writer per shard of a directory ([`lock`]); [`run`] puts it
+//!   together for a destination, stops at a block when cancelled, and removes the temporary
+//!   files of dead runs ([`sink::stale`]).
 //!
 //! A model never sees flags, files or threads; a sink never sees a model. The crate knows no
 //! command-line parser: its errors ([`SweepError`]) say which flag was wrong, and whether the
@@ -26,6 +28,7 @@
 pub mod design;
 pub mod engine;
 pub mod error;
+pub mod lock;
 pub mod merge;
 pub mod param;
 pub mod plan;

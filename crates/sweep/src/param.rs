@@ -149,7 +149,8 @@ impl ParamSpec {
             for value in spec.extremes() {
                 if !domain.contains(value) {
                     return Err(bad(format!(
-                        "{value} is out of range: {} must be {}",
+                        "{} is out of range: {} must be {}",
+                        hevis_model::format_message(value),
                         input.name,
                         domain.describe()
                     )));
@@ -159,7 +160,8 @@ impl ParamSpec {
                 for &value in values {
                     if !domain.contains(value) {
                         return Err(bad(format!(
-                            "{value} is out of range: {} must be {}",
+                            "{} is out of range: {} must be {}",
+                        hevis_model::format_message(value),
                             input.name,
                             domain.describe()
                         )));

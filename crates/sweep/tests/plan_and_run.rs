@@ -102,6 +102,7 @@ fn options(destination: Destination, threads: usize) -> RunOptions {
         threads: Some(threads),
         progress: false,
         quiet: true,
+        cancel: None,
     }
 }
 

@@ -79,8 +79,15 @@ fn run_fem(args: &FieldArgs, points: &[(f64, f64)], out: &mut impl Write) -> Res
 /// Reads the `r_mm` and `z_mm` columns of a CSV file (other columns are ignored).
 fn read_points(path: &std::path::Path) -> Result<Vec<(f64, f64)>, UsageError> {
     let shown = path.display();
-    let mut reader = csv::Reader::from_path(path)
+    let file = std::fs::File::open(path)
         .map_err(|e| UsageError(format!("--points {shown}: cannot read: {e}")))?;
+    parse_points(&shown.to_string(), file)
+}
+
+/// The `r_mm` and `z_mm` columns of a CSV table read from `input` (named `shown` in messages),
+/// every value a finite number; other columns are ignored.
+pub fn parse_points(shown: &str, input: impl std::io::Read) -> Result<Vec<(f64, f64)>, UsageError> {
+    let mut reader = csv::Reader::from_reader(input);
     let headers = reader
         .headers()
         .map_err(|e| UsageError(format!("--points {shown}: cannot read the header: {e}")))?

@@ -13,6 +13,8 @@ use clap::{Arg, ArgAction, ArgMatches, Command};
 use hevis_model::Model;
 use hevis_sweep::{run, Destination, Plan, Request, RunOptions};
 use std::path::PathBuf;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
 
 /// The `sweep` subcommand with one sub-subcommand per model.
 pub fn command() -> Command {
@@ -66,6 +68,17 @@ pub fn run_command(
     m: &ArgMatches,
     err: &mut (dyn std::io::Write + Send),
 ) -> Result<()> {
+    run_cancellable(name, m, None, err)
+}
+
+/// Runs `hevis sweep NAME` with its matches, stopping at the next block once `cancel` is set
+/// (the binary sets it on SIGINT, SIGTERM and SIGHUP).
+pub fn run_cancellable(
+    name: &str,
+    m: &ArgMatches,
+    cancel: Option<Arc<AtomicBool>>,
+    err: &mut (dyn std::io::Write + Send),
+) -> Result<()> {
     let model = models::find(name).ok_or_else(|| UsageError(format!("unknown model '{name}'")))?;
     let request = Request {
         specs: given(m, model.inputs()),
@@ -96,6 +109,7 @@ pub fn run_command(
         threads: m.get_one::<usize>("threads").copied(),
         progress: !quiet && std::io::IsTerminal::is_terminal(&std::io::stderr()),
         quiet,
+        cancel,
     };
     run(&plan, &options, &|k| std::env::var(k).ok(), err)?;
     Ok(())

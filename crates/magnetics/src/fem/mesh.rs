@@ -569,7 +569,16 @@ impl AxisSpec {
             };
             let total = interval.cumulative(b);
             let coarse = (total.round() as usize).max(1);
-            let n = coarse * self.scale;
+            let n = coarse.saturating_mul(self.scale);
+            // Refused before allocating: an axis longer than the whole mesh may be (a body
+            // metres wide meshed at the cell size of a millimetre gap) would exhaust memory.
+            if lines.len().saturating_add(n) > MAX_CELLS {
+                return Err(FemError::Mesh(format!(
+                    "the mesh would have more than {MAX_CELLS} cells along one axis (the bodies span {:.3e} m at cells of {:.3e} m); lower the mesh density or the size ratio of the bodies",
+                    hi - lo,
+                    self.h_edge
+                )));
+            }
             for c in 1..n {
                 lines.push(interval.position(total * c as f64 / n as f64));
             }

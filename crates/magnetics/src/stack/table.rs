@@ -14,6 +14,10 @@ use crate::force::DEFAULT_COIL_ORDER;
 use crate::materials::{AtanLaw, IronLaw};
 use crate::quadrature::MAX_ORDER;
 use crate::winding::MAX_FILL_FACTOR;
+use hevis_model::bounds::{
+    CONDUCTIVITY_S_PER_M, CURRENT_A, DENSITY_KG_PER_M3, FLUX_DENSITY_T, FORCE_N,
+    LENGTH_MM,
+};
 use hevis_model::{Choice, Domain, Inputs, Outputs, Status, Study, Summary};
 
 /// The method of a stack design point.
@@ -56,7 +60,7 @@ pub struct StackInputs {
     #[input(default = "lin:0.05:0.9:18", domain = Domain::OPEN_UNIT)]
     pub d_over_c: f64,
     /// stack height e (mm)
-    #[input(unit = "mm", default = "lin:3:27:9", domain = Domain::POSITIVE)]
+    #[input(unit = "mm", default = "lin:3:27:9", domain = Domain::positive_up_to(LENGTH_MM))]
     pub e: f64,
     /// iron share f/e of the magnet height (configuration 2 needs --model fem; 0 here)
     #[input(
@@ -65,23 +69,23 @@ pub struct StackInputs {
     )]
     pub f_over_e: f64,
     /// air gap between the stacks' facing surfaces (mm)
-    #[input(unit = "mm", default = "4", domain = Domain::POSITIVE)]
+    #[input(unit = "mm", default = "4", domain = Domain::positive_up_to(LENGTH_MM))]
     pub gap: f64,
     /// coil current for force_N (A); positive raises the repulsion
-    #[input(unit = "A", default = "0")]
+    #[input(unit = "A", default = "0", domain = Domain::closed(-CURRENT_A, CURRENT_A))]
     pub current: f64,
     /// stack outer radius c (mm)
     #[input(
         unit = "mm",
         default = StackGeometry::default().outer_radius,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(LENGTH_MM)
     )]
     pub c: f64,
     /// magnet remanence B_rem (T)
     #[input(
         unit = "T",
         default = StackMaterials::default().remanence,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(FLUX_DENSITY_T)
     )]
     pub brem: f64,
     /// coil wire gauge (AWG, 0-40)
@@ -97,28 +101,28 @@ pub struct StackInputs {
     #[input(
         unit = "A",
         default = StackMaterials::default().max_current,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(CURRENT_A)
     )]
     pub imax: f64,
     /// wire conductivity (S/m)
     #[input(
         unit = "S/m",
         default = StackMaterials::default().conductivity,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(CONDUCTIVITY_S_PER_M)
     )]
     pub conductivity: f64,
     /// static load the magnetic spring carries at zero current (N)
     #[input(
         unit = "N",
         default = StackMaterials::default().static_load,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(FORCE_N)
     )]
     pub load: f64,
     /// smallest gap searched for the equilibrium (mm)
     #[input(
         unit = "mm",
         default = StackMaterials::default().search.0,
-        domain = Domain::POSITIVE,
+        domain = Domain::positive_up_to(LENGTH_MM),
         below = gap_max
     )]
     pub gap_min: f64,
@@ -126,21 +130,21 @@ pub struct StackInputs {
     #[input(
         unit = "mm",
         default = StackMaterials::default().search.1,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(LENGTH_MM)
     )]
     pub gap_max: f64,
     /// magnet density (kg/m3)
     #[input(
         unit = "kg/m3",
         default = StackMaterials::default().magnet_density,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(DENSITY_KG_PER_M3)
     )]
     pub magnet_density: f64,
     /// copper density (kg/m3)
     #[input(
         unit = "kg/m3",
         default = StackMaterials::default().copper_density,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(DENSITY_KG_PER_M3)
     )]
     pub copper_density: f64,
     /// Gauss-Legendre order of the coils' radial integrals
@@ -173,7 +177,7 @@ pub struct StackInputs {
     #[input(
         unit = "T",
         default = AtanLaw::default().saturation_polarization,
-        domain = Domain::POSITIVE,
+        domain = Domain::positive_up_to(FLUX_DENSITY_T),
         methods = "fem"
     )]
     pub iron_js: f64,
@@ -181,7 +185,7 @@ pub struct StackInputs {
     #[input(
         unit = "mm",
         default = StackIron::default().back_iron,
-        domain = Domain::NON_NEGATIVE,
+        domain = Domain::non_negative_up_to(LENGTH_MM),
         methods = "fem"
     )]
     pub back_iron: f64,
@@ -189,7 +193,7 @@ pub struct StackInputs {
     #[input(
         unit = "mm",
         default = StackIron::default().yoke,
-        domain = Domain::NON_NEGATIVE,
+        domain = Domain::non_negative_up_to(LENGTH_MM),
         methods = "fem"
     )]
     pub yoke: f64,

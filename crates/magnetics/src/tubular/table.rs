@@ -26,6 +26,9 @@ use crate::fem::tubular::TubularFemOptions;
 use crate::fem::FemSettings;
 use crate::materials::{AtanLaw, IronLaw};
 use crate::winding::{TurnsSpec, MAX_FILL_FACTOR};
+use hevis_model::bounds::{
+    CONDUCTIVITY_S_PER_M, FLUX_DENSITY_T, FREQUENCY_HZ, LENGTH_MM, RATIO, RESISTANCE_OHM, TIME_S,
+};
 use hevis_model::{Choice, Domain, Inputs, Outputs, Status, Study};
 
 /// The method of a damper design point.
@@ -117,29 +120,29 @@ pub struct DamperInputs {
     /// magnet to pole length ratio tau_m/tau_i
     #[input(
         default = TubularDamper::default().magnet_to_pole_ratio,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(RATIO)
     )]
     pub tau_m_over_tau_i: f64,
     /// pitch tau = tau_m + tau_i (mm, at scale 1)
-    #[input(unit = "mm", default = TubularDamper::default().pitch, domain = Domain::POSITIVE)]
+    #[input(unit = "mm", default = TubularDamper::default().pitch, domain = Domain::positive_up_to(LENGTH_MM))]
     pub tau: f64,
     /// coil wire gauge (AWG, 0-40; fractional gauges follow the AWG law)
     #[input(default = TubularDamper::default().awg, domain = Domain::closed(0.0, 40.0))]
     pub awg: f64,
     /// scale factor Sc multiplying every length (not the wire gauge; thesis eqs 2.45-2.47)
-    #[input(default = TubularDamper::default().scale, domain = Domain::POSITIVE)]
+    #[input(default = TubularDamper::default().scale, domain = Domain::positive_up_to(RATIO))]
     pub scale: f64,
     /// stroke frequency (Hz)
-    #[input(unit = "Hz", default = Excitation::default().frequency, domain = Domain::POSITIVE)]
+    #[input(unit = "Hz", default = Excitation::default().frequency, domain = Domain::positive_up_to(FREQUENCY_HZ))]
     pub freq: f64,
     /// stroke amplitude (mm)
-    #[input(unit = "mm", default = Excitation::default().amplitude, domain = Domain::POSITIVE)]
+    #[input(unit = "mm", default = Excitation::default().amplitude, domain = Domain::positive_up_to(LENGTH_MM))]
     pub amp: f64,
     /// load resistance per coil (standard) or per load branch (star, delta) (ohm; 0 = short circuit)
     #[input(
         unit = "ohm",
         default = Excitation::default().load_resistance,
-        domain = Domain::NON_NEGATIVE
+        domain = Domain::non_negative_up_to(RESISTANCE_OHM)
     )]
     pub r_ext: f64,
     /// coil connection: standard (each coil on its own load), star or delta (thesis figure 3.7)
@@ -152,7 +155,7 @@ pub struct DamperInputs {
     #[input(
         unit = "mm",
         default = TubularDamper::default().shaft_radius,
-        domain = Domain::NON_NEGATIVE,
+        domain = Domain::non_negative_up_to(LENGTH_MM),
         below = rw,
         what = "shaft radius r_s"
     )]
@@ -161,7 +164,7 @@ pub struct DamperInputs {
     #[input(
         unit = "mm",
         default = TubularDamper::default().magnet_radius,
-        domain = Domain::POSITIVE,
+        domain = Domain::positive_up_to(LENGTH_MM),
         below = ra,
         what = "magnet radius r_w"
     )]
@@ -170,7 +173,7 @@ pub struct DamperInputs {
     #[input(
         unit = "mm",
         default = TubularDamper::default().coil_inner_radius,
-        domain = Domain::POSITIVE,
+        domain = Domain::positive_up_to(LENGTH_MM),
         below = rc,
         what = "coil inner radius r_a"
     )]
@@ -179,7 +182,7 @@ pub struct DamperInputs {
     #[input(
         unit = "mm",
         default = TubularDamper::default().tube_inner_radius,
-        domain = Domain::POSITIVE,
+        domain = Domain::positive_up_to(LENGTH_MM),
         below = rp,
         what = "tube inner radius r_c"
     )]
@@ -188,7 +191,7 @@ pub struct DamperInputs {
     #[input(
         unit = "mm",
         default = TubularDamper::default().tube_outer_radius,
-        domain = Domain::POSITIVE,
+        domain = Domain::positive_up_to(LENGTH_MM),
         what = "tube outer radius r_p"
     )]
     pub rp: f64,
@@ -207,7 +210,7 @@ pub struct DamperInputs {
     /// turns of each coil, or 0 = as many whole turns as fit the window at --fill-factor (275 at the defaults; the built prototype has 245); the output column turns is the count used
     #[input(
         default = prototype_turns(),
-        domain = Domain::NON_NEGATIVE.integers(),
+        domain = Domain::non_negative_up_to(1e9).integers(),
         alias = "turns"
     )]
     pub turns_given: f64,
@@ -222,53 +225,53 @@ pub struct DamperInputs {
         unit = "S/m",
         name = "conductivity",
         default = TubularDamper::default().conductivity,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(CONDUCTIVITY_S_PER_M)
     )]
     pub conductivity: f64,
     /// coil inductance estimate: solenoid (long solenoid, the thesis's eq 2.43), wheeler (multilayer air core) or alpha (L = --coil-time-constant-s times R)
     #[input(default = DamperInductance::of(TubularDamper::default().inductance))]
     pub inductance: DamperInductance,
     /// L/R of one coil for --inductance alpha (s; the thesis quotes 0.00321; 0 = no inductance)
-    #[input(unit = "s", default = "0.00321", domain = Domain::NON_NEGATIVE)]
+    #[input(unit = "s", default = "0.00321", domain = Domain::non_negative_up_to(TIME_S))]
     pub coil_time_constant: f64,
     /// magnet remanence B_rem (T; N42)
     #[input(
         unit = "T",
         default = MagnetMaterial::default().remanence,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(FLUX_DENSITY_T)
     )]
     pub brem: f64,
     /// relative recoil permeability of the magnets
     #[input(
         default = MagnetMaterial::default().recoil_permeability,
-        domain = Domain::AT_LEAST_ONE
+        domain = Domain::closed(1.0, RATIO)
     )]
     pub mu_rec: f64,
     /// iron law of poles and tube: linear (the thesis's) or atan (B = mu0 H + Js (2/pi) atan(pi mu0 (mu_iron - 1) H / (2 Js)))
     #[input(default = DamperIron::of(&TubularDamper::default().iron))]
     pub iron: DamperIron,
     /// relative permeability of the iron (the initial one for --iron atan, which needs it above 1)
-    #[input(default = prototype_iron_permeability(), domain = Domain::AT_LEAST_ONE)]
+    #[input(default = prototype_iron_permeability(), domain = Domain::closed(1.0, RATIO))]
     pub mu_iron: f64,
     /// saturation polarization J_s of --iron atan (T)
     #[input(
         unit = "T",
         default = AtanLaw::default().saturation_polarization,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(FLUX_DENSITY_T)
     )]
     pub js: f64,
     /// depth of a non-magnetic flux return path outside the tube (mm, at scale 1; 0 = none, the thesis's circuit; tau/pi is the natural value when the iron saturates)
     #[input(
         unit = "mm",
         default = TubularDamper::default().return_depth,
-        domain = Domain::NON_NEGATIVE,
+        domain = Domain::non_negative_up_to(LENGTH_MM),
         methods = "lumped,dynamic"
     )]
     pub return_depth: f64,
     /// air-gap fringing allowance c_f (0 = none; widens the gap flux length by c_f (r_c - r_w); trends only)
     #[input(
         default = TubularDamper::default().fringing,
-        domain = Domain::NON_NEGATIVE,
+        domain = Domain::non_negative_up_to(RATIO),
         methods = "lumped,dynamic"
     )]
     pub fringing: f64,
@@ -276,12 +279,12 @@ pub struct DamperInputs {
     #[input(
         unit = "mm",
         default = prototype_smoothing(),
-        domain = Domain::NON_NEGATIVE,
+        domain = Domain::non_negative_up_to(LENGTH_MM),
         methods = "lumped,dynamic"
     )]
     pub smoothing: f64,
     /// mean armature position relative to the stator centre (mm, at scale 1; not published, 0 = centred)
-    #[input(unit = "mm", default = TubularDamper::default().armature_offset)]
+    #[input(unit = "mm", default = TubularDamper::default().armature_offset, domain = Domain::closed(-LENGTH_MM, LENGTH_MM))]
     pub offset: f64,
     /// time steps per cycle of --model dynamic (a multiple of 4)
     #[input(
@@ -304,7 +307,7 @@ pub struct DamperInputs {
     #[input(
         unit = "mm",
         default = TubularFemOptions::default().tube_overhang,
-        domain = Domain::NON_NEGATIVE,
+        domain = Domain::non_negative_up_to(LENGTH_MM),
         methods = "fem"
     )]
     pub tube_overhang: f64,

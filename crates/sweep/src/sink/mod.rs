@@ -3,11 +3,15 @@
 //!
 //! Files are written to a temporary name in the target directory and renamed over the target
 //! only when complete ([`AtomicFile`]): an interrupted or failed run leaves no file under the
-//! requested name.
+//! requested name, and its temporary file is removed ([`stale`] removes those of runs killed
+//! outright). A target that exists and is not a regular file (a device such as `/dev/null` or
+//! `/dev/full`, a named pipe) is written directly: it cannot be replaced by a rename, and a
+//! failure to write it is reported all the same.
 
 pub mod csv;
 pub mod mcap;
 pub mod series;
+pub mod stale;
 
 use crate::error::{Result, SweepError};
 use hevis_model::{InputKind, Model, Status};
@@ -227,19 +231,24 @@ impl AtomicFile {
                 why: "is a directory".to_string(),
             });
         }
-        let stamp = std::time::SystemTime::now()
-            .duration_since(std::time::UNIX_EPOCH)
-            .map(|d| d.subsec_nanos())
-            .unwrap_or(0);
-        let temporary = dir.join(format!(
-            ".{}.{}-{stamp}.tmp",
-            name.to_string_lossy(),
-            std::process::id()
-        ));
-        let file = File::create(&temporary).map_err(|e| SweepError::Destination {
+        let cannot = |e: std::io::Error| SweepError::Destination {
             path: target.to_path_buf(),
             why: format!("cannot write: {e}"),
-        })?;
+        };
+        if std::fs::metadata(target).is_ok_and(|m| !m.is_file()) {
+            // A device or a pipe: written in place (an empty temporary name says so).
+            let file = std::fs::OpenOptions::new()
+                .write(true)
+                .open(target)
+                .map_err(cannot)?;
+            return Ok(AtomicFile {
+                target: target.to_path_buf(),
+                temporary: PathBuf::new(),
+                file: Some(BufWriter::with_capacity(1 << 20, file)),
+            });
+        }
+        let temporary = dir.join(stale::temporary_name(&name.to_string_lossy()));
+        let file = File::create(&temporary).map_err(cannot)?;
         Ok(AtomicFile {
             target: target.to_path_buf(),
             temporary,
@@ -296,6 +305,11 @@ impl PendingRename {
         let file = file
             .into_inner()
             .map_err(|e| SweepError::io(format!("writing {target}"), e.into_error()))?;
+        if self.temporary.as_os_str().is_empty() {
+            // Written in place: a device or a pipe has nothing to sync or rename.
+            self.done = true;
+            return Ok(());
+        }
         file.sync_all()
             .map_err(|e| SweepError::io(format!("syncing {target}"), e))?;
         drop(file);
@@ -313,7 +327,7 @@ impl PendingRename {
 
 impl Drop for PendingRename {
     fn drop(&mut self) {
-        if !self.done {
+        if !self.done && !self.temporary.as_os_str().is_empty() {
             let _ = std::fs::remove_file(&self.temporary);
         }
     }
@@ -321,7 +335,7 @@ impl Drop for PendingRename {
 
 impl Drop for AtomicFile {
     fn drop(&mut self) {
-        if self.file.take().is_some() {
+        if self.file.take().is_some() && !self.temporary.as_os_str().is_empty() {
             let _ = std::fs::remove_file(&self.temporary);
         }
     }
