@@ -14,6 +14,7 @@ pub mod commands;
 pub mod error;
 pub mod flags;
 pub mod models;
+pub mod fuzzing;
 pub mod signals;
 pub mod spec;
 

@@ -223,3 +223,28 @@ fn suspension_bode_at_its_extremes() {
 fn isolator_at_its_extremes() {
     sweep_extremes("isolator");
 }
+
+#[test]
+fn codesign_at_its_extremes() {
+    sweep_extremes("codesign");
+}
+
+/// A model registered later gets its own test above: this fails until it has one.
+#[test]
+fn every_model_has_an_extremes_test() {
+    let swept = [
+        "stack",
+        "damper",
+        "suspension",
+        "suspension-bode",
+        "isolator",
+        "codesign",
+    ];
+    for model in hevis_cli::models::all() {
+        assert!(
+            swept.contains(&model.name()),
+            "model {} has no extremes test in this file",
+            model.name()
+        );
+    }
+}

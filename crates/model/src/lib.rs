@@ -63,6 +63,7 @@ pub mod choice;
 pub mod domain;
 pub mod finite;
 pub mod number;
+pub mod objective;
 pub mod status;
 pub mod study;
 pub mod table;
@@ -72,6 +73,7 @@ pub use choice::Choice;
 pub use domain::Domain;
 pub use finite::finite_or_said;
 pub use number::{format_float, format_message};
+pub use objective::{Objective, OptimizeDefaults, Sense};
 pub use status::Status;
 pub use study::{
     check_order, default_row, model, validate, InputSpecs, Inputs, Model, ModelOption, Observer,

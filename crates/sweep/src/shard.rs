@@ -229,7 +229,7 @@ pub fn read_verified(data: &Path) -> Result<Manifest> {
             data.display()
         )));
     }
-    if manifest.rows != manifest.end - manifest.start {
+    if manifest.end.checked_sub(manifest.start) != Some(manifest.rows) {
         return Err(SweepError::Shard(format!(
             "{}: manifest row count disagrees with its range",
             data.display()
