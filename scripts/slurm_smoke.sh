@@ -70,9 +70,12 @@ stop_daemons() {
     local pidfile
     for pidfile in "$work/state/slurmd.pid" "$work/state/slurmctld.pid" $started_munge; do
         if [[ -s $pidfile ]]; then
-            kill "$(cat "$pidfile")" 2>/dev/null || true
+            local pid
+            pid="$(cat "$pidfile")"
+            kill "$pid" 2>/dev/null || true
+            # The daemon removes its pid file as it ends: wait on the number read before.
             for _ in $(seq 50); do
-                kill -0 "$(cat "$pidfile")" 2>/dev/null || break
+                kill -0 "$pid" 2>/dev/null || break
                 sleep 0.1
             done
         fi
@@ -151,6 +154,7 @@ wait_done
 echo "slurm_smoke: first pass: $(states | tr '\n' ' ')"
 [[ $(states) == $'0 COMPLETED\n1 COMPLETED\n2 FAILED\n3 COMPLETED' ]] || fail "expected task 2 alone failed"
 grep -q "hevis exited with 143" "$work/log/task-2.log" || echo "slurm_smoke: note: task 2's hevis finished before SIGTERM reached it"
+echo "slurm_smoke: task 2, first attempt: $(grep -h 'hevis exited' "$work/log/task-2.log")"
 left="$(find "$work/run" -name '*.tmp')"
 [[ -z $left ]] || fail "temporary files left: $left"
 [[ ! -e $work/run/results/shard-0002-of-0004.csv ]] || fail "the interrupted shard exists"

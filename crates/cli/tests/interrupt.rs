@@ -106,7 +106,9 @@ fn entries(dir: &Path) -> Vec<String> {
 fn a_signal_during_a_file_run_leaves_no_file() {
     for (file, signal, code) in [
         ("s.csv", "INT", 130),
+        ("t.csv", "TERM", 143),
         ("s.mcap", "TERM", 143),
+        ("i.mcap", "INT", 130),
         ("h.csv", "HUP", 129),
     ] {
         let dir = tempfile::tempdir().unwrap();
