@@ -181,8 +181,8 @@ pub fn points(data: &[u8]) {
     }
 }
 
-/// A small two-shard sweep of `stack`, written once into a temporary directory: its shard
-/// files, their manifests' texts, and the canonical unsharded table.
+/// A six-point two-shard sweep of `stack` (the README's `--out-dir` layout), written once into
+/// a temporary directory: its shard files and their manifests' texts.
 struct Fixture {
     dir: tempfile::TempDir,
     shards: Vec<(std::path::PathBuf, String)>,
@@ -200,9 +200,14 @@ fn build_fixture(format: &str) -> Option<Fixture> {
     let dir = tempfile::tempdir().ok()?;
     let model = crate::models::find("stack")?;
     let mut request = Request::default();
-    request
-        .specs
-        .insert("gap_mm".to_string(), "lin:2:6:6".to_string());
+    for (name, spec) in [
+        ("b_over_a", "0.5"),
+        ("d_over_c", "0.5"),
+        ("e_mm", "10"),
+        ("gap_mm", "lin:2:6:6"),
+    ] {
+        request.specs.insert(name.to_string(), spec.to_string());
+    }
     let plan = Plan::new(model, &request).ok()?;
     let options = hevis_sweep::RunOptions {
         destination: hevis_sweep::Destination::OutDir(dir.path().to_path_buf()),
@@ -307,6 +312,11 @@ fn sized(x: f64, lo: f64, hi: f64) -> bool {
     x.is_finite() && (lo..=hi).contains(&x.abs())
 }
 
+/// Whether `x` is in `[lo, hi]` (a positive size).
+fn positive(x: f64, lo: f64, hi: f64) -> bool {
+    (lo..=hi).contains(&x)
+}
+
 /// The kernels on arbitrary f64: `cel`, the cylinder's field and the coaxial force. No input
 /// panics; inside the documented domain the values are numbers:
 /// - `cel(kc, p, c, s)` is finite for `kc != 0` and `p != 0` (here of magnitude 1e-100..1e100,
@@ -337,8 +347,8 @@ pub fn kernels(data: &[u8]) {
         assert!(v.is_finite(), "cel({a:e}, {b:e}, {c:e}, {d:e}) = {v}");
     }
     let (br, bz) = cylinder_field(a, b, c, d, e);
-    if sized(a, 1e-6, 1e3)
-        && sized(b, 1e-6, 1e3)
+    if positive(a, 1e-6, 1e3)
+        && positive(b, 1e-6, 1e3)
         && c.is_finite()
         && c.abs() <= 10.0
         && d.is_finite()
@@ -353,10 +363,10 @@ pub fn kernels(data: &[u8]) {
         }
     }
     let force = coaxial_cylinders_force(a, b, 1.0, d, e, 1.0, f + g);
-    if sized(a, 1e-6, 1e3)
-        && sized(b, 1e-6, 1e3)
-        && sized(d, 1e-6, 1e3)
-        && sized(e, 1e-6, 1e3)
+    if positive(a, 1e-6, 1e3)
+        && positive(b, 1e-6, 1e3)
+        && positive(d, 1e-6, 1e3)
+        && positive(e, 1e-6, 1e3)
         && (f + g).is_finite()
         && (f + g).abs() <= 1e4
     {
