@@ -92,11 +92,12 @@ fn a_kubernetes_indexed_job_of_parallel_processes() {
         .args(["--out-dir", "run", "--shards", "4"])
         .env("JOB_COMPLETION_INDEX", "2")
         .env_remove("SLURM_ARRAY_TASK_ID")
-        .arg("--quiet")
         .current_dir(dir.path())
         .output()
         .unwrap();
-    assert!(out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "{err}");
+    assert!(!err.contains("removed"), "{err}");
 }
 
 #[test]
