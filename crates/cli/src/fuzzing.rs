@@ -74,7 +74,9 @@ pub fn sweep_spec(data: &[u8]) {
             "columns" => request.columns = Some(value.to_string()),
             _ => match key.strip_prefix("option:") {
                 Some(option) => {
-                    request.options.insert(option.to_string(), value.to_string());
+                    request
+                        .options
+                        .insert(option.to_string(), value.to_string());
                 }
                 None => {
                     request.specs.insert(key.to_string(), value.to_string());
@@ -331,8 +333,7 @@ pub fn kernels(data: &[u8]) {
     use hevis_magnetics::force::coaxial_cylinders_force;
     let [a, b, c, d, e, f, g, _] = numbers(data);
     let v = cel(a, b, c, d);
-    if a.is_nan() || b.is_nan() || c.is_nan() || d.is_nan() || c.is_infinite() || d.is_infinite()
-    {
+    if a.is_nan() || b.is_nan() || c.is_nan() || d.is_nan() || c.is_infinite() || d.is_infinite() {
         assert!(v.is_nan(), "cel({a:e}, {b:e}, {c:e}, {d:e}) = {v}, not NaN");
     } else {
         assert!(!v.is_nan(), "cel({a:e}, {b:e}, {c:e}, {d:e}) is NaN");
@@ -356,10 +357,16 @@ pub fn kernels(data: &[u8]) {
         && e.is_finite()
         && e.abs() <= 1e4
     {
-        assert!(bz.is_finite(), "B_z of cylinder({a:e}, {b:e}, {c:e}) at ({d:e}, {e:e}) = {bz}");
+        assert!(
+            bz.is_finite(),
+            "B_z of cylinder({a:e}, {b:e}, {c:e}) at ({d:e}, {e:e}) = {bz}"
+        );
         let on_edge = d.abs() == a && (e.abs() - b / 2.0).abs() <= f64::EPSILON * b;
         if !on_edge {
-            assert!(br.is_finite(), "B_r of cylinder({a:e}, {b:e}, {c:e}) at ({d:e}, {e:e}) = {br}");
+            assert!(
+                br.is_finite(),
+                "B_r of cylinder({a:e}, {b:e}, {c:e}) at ({d:e}, {e:e}) = {br}"
+            );
         }
     }
     let force = coaxial_cylinders_force(a, b, 1.0, d, e, 1.0, f + g);
@@ -370,6 +377,10 @@ pub fn kernels(data: &[u8]) {
         && (f + g).is_finite()
         && (f + g).abs() <= 1e4
     {
-        assert!(!force.is_nan(), "force of cylinders ({a:e}, {b:e}) and ({d:e}, {e:e}) at {:e} is NaN", f + g);
+        assert!(
+            !force.is_nan(),
+            "force of cylinders ({a:e}, {b:e}) and ({d:e}, {e:e}) at {:e} is NaN",
+            f + g
+        );
     }
 }

@@ -13,8 +13,8 @@ pub mod args;
 pub mod commands;
 pub mod error;
 pub mod flags;
-pub mod models;
 pub mod fuzzing;
+pub mod models;
 pub mod signals;
 pub mod spec;
 

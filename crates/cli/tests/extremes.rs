@@ -93,7 +93,10 @@ fn points(model: &dyn Model) -> Vec<Point> {
                 });
             }
         }
-        for (row, what) in all.into_iter().zip(["every input at its min", "every input at its max"]) {
+        for (row, what) in all
+            .into_iter()
+            .zip(["every input at its min", "every input at its max"])
+        {
             points.push(Point {
                 what: what.to_string(),
                 method: name,
@@ -110,7 +113,12 @@ enum Outcome {
     Row(Status),
 }
 
-fn violations(model: &dyn Model, method: Option<&str>, outputs: &[f64], status: &Status) -> Vec<String> {
+fn violations(
+    model: &dyn Model,
+    method: Option<&str>,
+    outputs: &[f64],
+    status: &Status,
+) -> Vec<String> {
     if matches!(status, Status::Failed(_)) {
         return Vec::new();
     }
@@ -138,7 +146,9 @@ fn sweep_extremes(name: &str) {
         .map(|p| {
             let label = format!(
                 "{name}{} {}",
-                p.method.map(|m| format!(" --model {m}")).unwrap_or_default(),
+                p.method
+                    .map(|m| format!(" --model {m}"))
+                    .unwrap_or_default(),
                 p.what
             );
             if std::env::var_os("HEVIS_EXTREMES_VERBOSE").is_some() {
@@ -155,7 +165,11 @@ fn sweep_extremes(name: &str) {
                 if broken.is_empty() {
                     Ok(Outcome::Row(status))
                 } else {
-                    Err(format!("status {}: {}", status.as_text(), broken.join(", ")))
+                    Err(format!(
+                        "status {}: {}",
+                        status.as_text(),
+                        broken.join(", ")
+                    ))
                 }
             }));
             let result = match run {

@@ -36,7 +36,11 @@ fn mutated(seeds: Vec<Vec<u8>>) -> impl Strategy<Value = Vec<u8>> {
         .prop_map(move |(k, edits)| {
             let mut bytes = seeds[k].clone();
             for (at, byte, op) in edits {
-                let at = if bytes.is_empty() { 0 } else { at % (bytes.len() + 1) };
+                let at = if bytes.is_empty() {
+                    0
+                } else {
+                    at % (bytes.len() + 1)
+                };
                 match op {
                     0 if at < bytes.len() => bytes[at] = byte,
                     1 => bytes.insert(at, byte),
@@ -83,7 +87,10 @@ fn check(target: &str) {
 fn every_target_has_a_test_and_a_libfuzzer_target() {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fuzz/fuzz_targets");
     for target in hevis_cli::fuzzing::TARGETS {
-        assert!(dir.join(format!("{target}.rs")).is_file(), "fuzz/fuzz_targets/{target}.rs");
+        assert!(
+            dir.join(format!("{target}.rs")).is_file(),
+            "fuzz/fuzz_targets/{target}.rs"
+        );
     }
     assert!(!hevis_cli::fuzzing::run("no such target", b""));
 }

@@ -156,7 +156,11 @@ fn an_interrupted_out_dir_run_resumes_to_the_same_bytes() {
         .current_dir(dir.path())
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let shards: Vec<String> = (0..4)
         .map(|k| format!("run/shard-{k:04}-of-0004.csv"))
         .collect();

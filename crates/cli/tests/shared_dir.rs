@@ -48,7 +48,11 @@ fn merged_equals_whole(dir: &Path, count: u64, ext: &str) {
         .current_dir(dir)
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let out = hevis()
         .args(SWEEP)
         .args(["-o", &format!("whole.{ext}")])
@@ -83,7 +87,11 @@ fn a_kubernetes_indexed_job_of_parallel_processes() {
         .collect();
     for child in children {
         let out = child.wait_with_output().unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
     }
     merged_equals_whole(dir.path(), count, "csv");
     // A task rerun (a Job's pod restarted) finds its shard complete and skips it.
@@ -114,7 +122,11 @@ fn two_runs_on_one_out_dir_share_the_shards() {
         .collect();
     for child in both {
         let out = child.wait_with_output().unwrap();
-        assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
     }
     merged_equals_whole(dir.path(), 6, "mcap");
 }
@@ -158,6 +170,10 @@ fn a_single_shard_another_process_holds_is_refused() {
         .current_dir(dir.path())
         .output()
         .unwrap();
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     assert!(dir.path().join("run/shard-0001-of-0003.csv").exists());
 }

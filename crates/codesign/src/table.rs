@@ -19,16 +19,16 @@ use hevis_magnetics::tubular::{
     Connection, Excitation, InductanceModel, MagnetMaterial, TubularDamper, PROTOTYPE_FILL_FACTOR,
 };
 use hevis_magnetics::winding::{TurnsSpec, MAX_FILL_FACTOR};
+use hevis_model::bounds::{
+    ANGULAR_FREQUENCY_RAD_S, CONDUCTIVITY_S_PER_M, DAMPING_N_S_PER_M, DENSITY_KG_PER_M3,
+    FLUX_DENSITY_T, LENGTH_MM, MASS_KG, RATIO, SPEED_M_S, STIFFNESS_N_PER_M, TIME_S,
+};
 use hevis_model::{
     format_float, Domain, InputSpecs, Inputs, ModelOption, Objective, OptimizeDefaults, OptionRole,
     Outputs, Status, Study,
 };
 use hevis_suspension::params::{Band, Conditions, QuarterCar, Road};
 use hevis_suspension::problem::{THESIS_LOWER, THESIS_UPPER};
-use hevis_model::bounds::{
-    ANGULAR_FREQUENCY_RAD_S, CONDUCTIVITY_S_PER_M, DAMPING_N_S_PER_M, DENSITY_KG_PER_M3,
-    FLUX_DENSITY_T, LENGTH_MM, MASS_KG, RATIO, SPEED_M_S, STIFFNESS_N_PER_M, TIME_S,
-};
 use hevis_suspension::table::{expand_band, expand_preset, RoadChoice, ROAD_COEFFICIENT_M};
 
 use crate::design::{CoDesign, CodesignOutcome, THESIS_STROKE};

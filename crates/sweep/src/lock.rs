@@ -114,9 +114,6 @@ mod tests {
             other => panic!("{other:?}"),
         }
         drop(first);
-        assert!(matches!(
-            try_lock(&target).unwrap(),
-            Attempt::Held(_, None)
-        ));
+        assert!(matches!(try_lock(&target).unwrap(), Attempt::Held(_, None)));
     }
 }

@@ -161,7 +161,7 @@ impl ParamSpec {
                     if !domain.contains(value) {
                         return Err(bad(format!(
                             "{} is out of range: {} must be {}",
-                        hevis_model::format_message(value),
+                            hevis_model::format_message(value),
                             input.name,
                             domain.describe()
                         )));

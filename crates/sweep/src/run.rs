@@ -289,7 +289,10 @@ impl Writer<'_> {
                     let path = dir.join(shard.file_name(self.format));
                     self.note(
                         err,
-                        &format!("{}: being written by {holder}, left to it for now", path.display()),
+                        &format!(
+                            "{}: being written by {holder}, left to it for now",
+                            path.display()
+                        ),
                     )?;
                 }
                 busy.push(shard);
@@ -428,14 +431,14 @@ impl Writer<'_> {
         let encoder = CsvEncoder::new(self.plan.layout.clone());
         let writer = CsvWriter::to_stdout(&encoder.header())?;
         let mut summary = self.plan.model.summary();
-        engine::execute(&run, &encoder, Box::new(writer), observer(&mut summary)).map_err(
-            |e| match e {
+        engine::execute(&run, &encoder, Box::new(writer), observer(&mut summary)).map_err(|e| {
+            match e {
                 SweepError::Interrupted { done } => SweepError::Interrupted {
                     done: format!("standard output holds the header and {done}"),
                 },
                 other => other,
-            },
-        )?;
+            }
+        })?;
         self.summary(summary, err)
     }
 

@@ -15,8 +15,7 @@ use crate::materials::{AtanLaw, IronLaw};
 use crate::quadrature::MAX_ORDER;
 use crate::winding::MAX_FILL_FACTOR;
 use hevis_model::bounds::{
-    CONDUCTIVITY_S_PER_M, CURRENT_A, DENSITY_KG_PER_M3, FLUX_DENSITY_T, FORCE_N,
-    LENGTH_MM,
+    CONDUCTIVITY_S_PER_M, CURRENT_A, DENSITY_KG_PER_M3, FLUX_DENSITY_T, FORCE_N, LENGTH_MM,
 };
 use hevis_model::{Choice, Domain, Inputs, Outputs, Status, Study, Summary};
 
