@@ -36,7 +36,16 @@ fn model_command(model: &dyn Model) -> Command {
             "Sweep {} (every flag takes a spec: 0.6, lin:A:B:N, log:A:B:N, list:A,B,C)",
             model.about()
         ))
-        .allow_negative_numbers(true);
+        .allow_negative_numbers(true)
+        .after_help(
+            "Allowed values: a quantity with no upper bound in physics (a length, a current, a \
+             stiffness, a ratio) has one far beyond any device (10 m, 10 kA, 1e10 N/m, 1e6), \
+             which keeps the arithmetic finite; a row whose promised result is still not finite \
+             is written failed, naming the column.\n\
+             SIGINT, SIGTERM or SIGHUP stops the run at the next block: no partial file is left, \
+             one line says what is complete (an --out-dir run resumes when rerun), exit 130, 143 \
+             or 129.",
+        );
     for input in model.inputs() {
         cmd = cmd.arg(input_arg(input, "SPEC"));
     }
