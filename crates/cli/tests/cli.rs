@@ -419,7 +419,7 @@ fn bad_sweep_inputs_name_the_flag_and_leave_no_file() {
         ),
         (&["--d-over-c", "0"], "--d-over-c '0'"),
         (&["--e-mm", "-5"], "--e-mm '-5'"),
-        (&["--e-mm", "0"], "e_mm must be > 0"),
+        (&["--e-mm", "0"], "e_mm must be in (0, 10000]"),
         (&["--gap-mm", "0"], "--gap-mm '0'"),
         (&["--gap-mm", "lin:1:5:0"], "N = 0 must be at least 1"),
         (&["--c-mm", "lin:1:x:3"], "'x' is not a number"),

@@ -134,7 +134,7 @@ fn bad_input_is_one_line() {
         (&["--kv-amp-mm", "-2"][..], "kv_amp_mm"),
         (
             &["--heat-transfer-W-per-m2-K", "0"][..],
-            "heat_transfer_W_per_m2_K must be > 0",
+            "heat_transfer_W_per_m2_K must be in (0, 1000000]",
         ),
         (&["--preset", "nope"][..], "thesis-table-4-1"),
     ] {

@@ -440,17 +440,17 @@ fn bad_input_names_the_flag_and_leaves_no_file() {
         (&["--awg", "-1"], "--awg '-1'"),
         (
             &["--freq-hz", "0"],
-            "--freq-hz '0': 0 is out of range: freq_hz must be > 0",
+            "--freq-hz '0': 0 is out of range: freq_hz must be in (0, 1000000]",
         ),
         (&["--freq-hz", "list:10,-5"], "--freq-hz 'list:10,-5'"),
         (
             &["--amp-mm", "0"],
-            "--amp-mm '0': 0 is out of range: amp_mm must be > 0",
+            "--amp-mm '0': 0 is out of range: amp_mm must be in (0, 10000]",
         ),
         (&["--amp-mm", "-3.82"], "--amp-mm '-3.82'"),
         (
             &["--r-ext-ohm", "-1"],
-            "--r-ext-ohm '-1': -1 is out of range: r_ext_ohm must be >= 0",
+            "--r-ext-ohm '-1': -1 is out of range: r_ext_ohm must be in [0, 1000000000]",
         ),
         (
             &["--conductivity", "0"],
