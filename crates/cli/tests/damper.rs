@@ -493,14 +493,24 @@ fn bad_input_names_the_flag_and_leaves_no_file() {
 
 #[test]
 fn results_beyond_floating_point_fail_the_point_not_silently() {
+    // Lengths, frequencies and scales have upper bounds that keep the arithmetic finite: the
+    // values that once overflowed on the way are usage errors naming the bound.
+    for (flag, bound) in [
+        ("--scale", "scale must be in (0, 1000000]"),
+        ("--freq-hz", "freq_hz must be in (0, 1000000]"),
+        ("--smoothing-mm", "smoothing_mm must be in [0, 10000]"),
+    ] {
+        let out = hevis()
+            .args(["sweep", "damper", "-q", flag, "1e300"])
+            .output()
+            .expect("runs");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{flag}: {err}");
+        assert!(err.contains(bound), "{flag}: {err}");
+    }
     // Inputs the domain checks accept (positive, finite) can still overflow on the way; the row
     // then says so in its status and carries no number, instead of an empty cell or "inf".
-    for extra in [
-        ["--scale", "1e300"],
-        ["--freq-hz", "1e300"],
-        ["--conductivity", "1e-300"],
-        ["--smoothing-mm", "1e300"],
-    ] {
+    for extra in [["--conductivity", "1e-300"]] {
         for model in ["lumped", "dynamic"] {
             let mut args = extra.to_vec();
             args.extend_from_slice(&["--model", model]);
