@@ -91,8 +91,14 @@ fn run(entry: &Entry) -> BTreeMap<String, Vec<u8>> {
 fn collect(root: &Path, dir: &Path, name: &str, outputs: &mut BTreeMap<String, Vec<u8>>) {
     for item in std::fs::read_dir(dir).expect("readable directory") {
         let path = item.expect("directory entry").path();
+        let lock = path
+            .file_name()
+            .is_some_and(|n| n.to_string_lossy().ends_with(".lock"));
         if path.is_dir() {
             collect(root, &path, name, outputs);
+        } else if lock {
+            // A shard's lock file (`.F.lock`, holding its writer's process id) stays beside it
+            // by design and differs from run to run: not an output.
         } else {
             let relative = path.strip_prefix(root).expect("inside the run directory");
             let flat = relative.to_string_lossy().replace('/', "__");
