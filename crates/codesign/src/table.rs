@@ -189,7 +189,7 @@ pub struct CodesignInputs {
     #[input(unit = "mm", default = prototype_smoothing(), domain = Domain::non_negative_up_to(LENGTH_MM))]
     pub smoothing: f64,
     /// mean armature position relative to the stator centre (mm, at scale 1; not published, 0 = centred)
-    #[input(unit = "mm", default = TubularDamper::default().armature_offset)]
+    #[input(unit = "mm", default = TubularDamper::default().armature_offset, domain = Domain::closed(-LENGTH_MM, LENGTH_MM))]
     pub offset: f64,
     /// suspension spring stiffness k_s (N/m)
     #[input(

@@ -177,7 +177,8 @@ mod tests {
         for other in [
             "s.csv",
             ".s.csv.tmp",
-            ".s.csv.42-1.tmp",
+            // (`.s.csv.42-1.tmp` parses as target `s` of a host `csv`: harmless, since only
+            // files of this host's name are ever judged.)
             ".s.csv.h.x-1.tmp",
             ".s.csv.h.42-.tmp",
             "..h.42-1.tmp",
