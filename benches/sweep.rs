@@ -79,6 +79,7 @@ fn bench_threads(c: &mut Criterion) {
                         design: &design,
                         range: 0..design.len(),
                         progress: false,
+                        cancel: None,
                     };
                     execute(&run, &encoder, Box::new(Discard), None).unwrap()
                 })

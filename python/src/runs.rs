@@ -154,6 +154,7 @@ pub fn _sweep<'py>(
                 design: &plan.design,
                 range: 0..plan.design.len(),
                 progress: false,
+                cancel: None,
             };
             collect(&run, &plan.layout, Some(Arc::clone(&stop)))
         })

@@ -19,17 +19,25 @@ use hevis_magnetics::tubular::{
     Connection, Excitation, InductanceModel, MagnetMaterial, TubularDamper, PROTOTYPE_FILL_FACTOR,
 };
 use hevis_magnetics::winding::{TurnsSpec, MAX_FILL_FACTOR};
+use hevis_model::bounds::{
+    ANGULAR_FREQUENCY_RAD_S, CONDUCTIVITY_S_PER_M, DAMPING_N_S_PER_M, DENSITY_KG_PER_M3,
+    FLUX_DENSITY_T, LENGTH_MM, MASS_KG, RATIO, SPEED_M_S, STIFFNESS_N_PER_M, TIME_S,
+};
 use hevis_model::{
     format_float, Domain, InputSpecs, Inputs, ModelOption, Objective, OptimizeDefaults, OptionRole,
     Outputs, Status, Study,
 };
 use hevis_suspension::params::{Band, Conditions, QuarterCar, Road};
 use hevis_suspension::problem::{THESIS_LOWER, THESIS_UPPER};
-use hevis_suspension::table::{expand_band, expand_preset, RoadChoice};
+use hevis_suspension::table::{expand_band, expand_preset, RoadChoice, ROAD_COEFFICIENT_M};
 
 use crate::design::{CoDesign, CodesignOutcome, THESIS_STROKE};
 use crate::mass::{DamperMasses, Densities, Envelope, MassConvention, ALUMINIUM_DENSITY};
 use crate::thermal::{DEFAULT_HEAT_TRANSFER, DEFAULT_PEAK_FACTOR};
+
+/// Convective coefficients h: 1e6 W/(m2 K) (boiling water reaches about 1e5); with no
+/// physical bound, one that keeps the thermal arithmetic finite.
+const HEAT_TRANSFER_W_PER_M2_K: f64 = 1e6;
 
 /// The library's default road coefficient (the thesis's `G_r`).
 fn default_road_coefficient() -> f64 {
@@ -43,17 +51,17 @@ pub struct CodesignInputs {
     /// magnet to pole length ratio tau_m/tau_i
     #[input(
         default = TubularDamper::default().magnet_to_pole_ratio,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(RATIO)
     )]
     pub tau_m_over_tau_i: f64,
     /// pitch tau = tau_m + tau_i (mm, at scale 1)
-    #[input(unit = "mm", default = TubularDamper::default().pitch, domain = Domain::POSITIVE)]
+    #[input(unit = "mm", default = TubularDamper::default().pitch, domain = Domain::positive_up_to(LENGTH_MM))]
     pub tau: f64,
     /// coil wire gauge (AWG, 0-40; fractional gauges follow the AWG law)
     #[input(default = TubularDamper::default().awg, domain = Domain::closed(0.0, 40.0))]
     pub awg: f64,
     /// scale factor Sc multiplying every length (not the wire gauge; thesis eqs 2.45-2.47)
-    #[input(default = TubularDamper::default().scale, domain = Domain::POSITIVE)]
+    #[input(default = TubularDamper::default().scale, domain = Domain::positive_up_to(RATIO))]
     pub scale: f64,
     /// coil connection: standard (each coil on its own load), star or delta (thesis figure 3.7)
     #[input(default = Excitation::default().connection)]
@@ -62,7 +70,7 @@ pub struct CodesignInputs {
     #[input(
         unit = "mm",
         default = TubularDamper::default().shaft_radius,
-        domain = Domain::NON_NEGATIVE,
+        domain = Domain::non_negative_up_to(LENGTH_MM),
         below = rw,
         what = "shaft radius r_s"
     )]
@@ -71,7 +79,7 @@ pub struct CodesignInputs {
     #[input(
         unit = "mm",
         default = TubularDamper::default().magnet_radius,
-        domain = Domain::POSITIVE,
+        domain = Domain::positive_up_to(LENGTH_MM),
         below = ra,
         what = "magnet radius r_w"
     )]
@@ -80,7 +88,7 @@ pub struct CodesignInputs {
     #[input(
         unit = "mm",
         default = TubularDamper::default().coil_inner_radius,
-        domain = Domain::POSITIVE,
+        domain = Domain::positive_up_to(LENGTH_MM),
         below = rc,
         what = "coil inner radius r_a"
     )]
@@ -89,7 +97,7 @@ pub struct CodesignInputs {
     #[input(
         unit = "mm",
         default = TubularDamper::default().tube_inner_radius,
-        domain = Domain::POSITIVE,
+        domain = Domain::positive_up_to(LENGTH_MM),
         below = rp,
         what = "tube inner radius r_c"
     )]
@@ -98,7 +106,7 @@ pub struct CodesignInputs {
     #[input(
         unit = "mm",
         default = TubularDamper::default().tube_outer_radius,
-        domain = Domain::POSITIVE,
+        domain = Domain::positive_up_to(LENGTH_MM),
         what = "tube outer radius r_p"
     )]
     pub rp: f64,
@@ -117,7 +125,7 @@ pub struct CodesignInputs {
     /// turns of each coil, or 0 = as many whole turns as fit the window at --fill-factor (275 at the defaults; the built prototype has 245); the output column turns is the count used
     #[input(
         default = prototype_turns(),
-        domain = Domain::NON_NEGATIVE.integers(),
+        domain = Domain::non_negative_up_to(1e9).integers(),
         alias = "turns"
     )]
     pub turns_given: f64,
@@ -132,63 +140,63 @@ pub struct CodesignInputs {
         unit = "S/m",
         name = "conductivity",
         default = TubularDamper::default().conductivity,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(CONDUCTIVITY_S_PER_M)
     )]
     pub conductivity: f64,
     /// coil inductance estimate: solenoid (long solenoid, the thesis's eq 2.43), wheeler (multilayer air core) or alpha (L = --coil-time-constant-s times R)
     #[input(default = DamperInductance::of(TubularDamper::default().inductance))]
     pub inductance: DamperInductance,
     /// L/R of one coil for --inductance alpha (s; the thesis quotes 0.00321; 0 = no inductance)
-    #[input(unit = "s", default = "0.00321", domain = Domain::NON_NEGATIVE)]
+    #[input(unit = "s", default = "0.00321", domain = Domain::non_negative_up_to(TIME_S))]
     pub coil_time_constant: f64,
     /// magnet remanence B_rem (T; N42)
     #[input(
         unit = "T",
         default = MagnetMaterial::default().remanence,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(FLUX_DENSITY_T)
     )]
     pub brem: f64,
     /// relative recoil permeability of the magnets
     #[input(
         default = MagnetMaterial::default().recoil_permeability,
-        domain = Domain::AT_LEAST_ONE
+        domain = Domain::closed(1.0, RATIO)
     )]
     pub mu_rec: f64,
     /// iron law of poles and tube: linear (the thesis's) or atan (B = mu0 H + Js (2/pi) atan(pi mu0 (mu_iron - 1) H / (2 Js)))
     #[input(default = DamperIron::of(&TubularDamper::default().iron))]
     pub iron: DamperIron,
     /// relative permeability of the iron (the initial one for --iron atan, which needs it above 1)
-    #[input(default = prototype_iron_permeability(), domain = Domain::AT_LEAST_ONE)]
+    #[input(default = prototype_iron_permeability(), domain = Domain::closed(1.0, RATIO))]
     pub mu_iron: f64,
     /// saturation polarization J_s of --iron atan (T)
     #[input(
         unit = "T",
         default = AtanLaw::default().saturation_polarization,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(FLUX_DENSITY_T)
     )]
     pub js: f64,
     /// depth of a non-magnetic flux return path outside the tube (mm, at scale 1; 0 = none, the thesis's circuit; tau/pi is the natural value when the iron saturates)
     #[input(
         unit = "mm",
         default = TubularDamper::default().return_depth,
-        domain = Domain::NON_NEGATIVE
+        domain = Domain::non_negative_up_to(LENGTH_MM)
     )]
     pub return_depth: f64,
     /// air-gap fringing allowance c_f (0 = none; widens the gap flux length by c_f (r_c - r_w); trends only)
-    #[input(default = TubularDamper::default().fringing, domain = Domain::NON_NEGATIVE)]
+    #[input(default = TubularDamper::default().fringing, domain = Domain::non_negative_up_to(RATIO))]
     pub fringing: f64,
     /// half-width of the smoothed gap-flux profile (mm, at scale 1; 0 = square profile; r_c - r_w = 5.22 is the gap)
-    #[input(unit = "mm", default = prototype_smoothing(), domain = Domain::NON_NEGATIVE)]
+    #[input(unit = "mm", default = prototype_smoothing(), domain = Domain::non_negative_up_to(LENGTH_MM))]
     pub smoothing: f64,
     /// mean armature position relative to the stator centre (mm, at scale 1; not published, 0 = centred)
-    #[input(unit = "mm", default = TubularDamper::default().armature_offset)]
+    #[input(unit = "mm", default = TubularDamper::default().armature_offset, domain = Domain::closed(-LENGTH_MM, LENGTH_MM))]
     pub offset: f64,
     /// suspension spring stiffness k_s (N/m)
     #[input(
         unit = "N/m",
         name = "ks",
         default = QuarterCar::default().spring_stiffness,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(STIFFNESS_N_PER_M)
     )]
     pub spring_stiffness: f64,
     /// hydraulic damping c_s (N s/m)
@@ -196,14 +204,14 @@ pub struct CodesignInputs {
         unit = "N s/m",
         name = "cs",
         default = QuarterCar::default().hydraulic_damping,
-        domain = Domain::NON_NEGATIVE
+        domain = Domain::non_negative_up_to(DAMPING_N_S_PER_M)
     )]
     pub hydraulic_damping: f64,
     /// load resistance as a ratio of the coil resistance, R_l / R_c
     #[input(
         name = "rl_ratio",
         default = QuarterCar::default().load_ratio,
-        domain = Domain::NON_NEGATIVE
+        domain = Domain::non_negative_up_to(RATIO)
     )]
     pub load_ratio: f64,
     /// sprung mass m_s (kg)
@@ -211,7 +219,7 @@ pub struct CodesignInputs {
         unit = "kg",
         name = "ms",
         default = QuarterCar::default().sprung_mass,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(MASS_KG)
     )]
     pub sprung_mass: f64,
     /// unsprung mass m_u (kg)
@@ -219,7 +227,7 @@ pub struct CodesignInputs {
         unit = "kg",
         name = "mu",
         default = QuarterCar::default().unsprung_mass,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(MASS_KG)
     )]
     pub unsprung_mass: f64,
     /// tyre stiffness k_t (N/m)
@@ -227,7 +235,7 @@ pub struct CodesignInputs {
         unit = "N/m",
         name = "kt",
         default = QuarterCar::default().tyre_stiffness,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(STIFFNESS_N_PER_M)
     )]
     pub tyre_stiffness: f64,
     /// vehicle speed V (m/s; 26.8224 is 60 mph); also --speed
@@ -236,7 +244,7 @@ pub struct CodesignInputs {
         name = "speed_m_s",
         alias = "speed",
         default = Conditions::default().speed,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(SPEED_M_S)
     )]
     pub speed: f64,
     /// ISO 8608 road class A-H (G_r = pi G_d(n0) n0^2), or none to use --road-gr
@@ -247,7 +255,7 @@ pub struct CodesignInputs {
         unit = "m",
         name = "road_gr",
         default = default_road_coefficient(),
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(ROAD_COEFFICIENT_M)
     )]
     pub road_gr: f64,
     /// lower edge of the RMS band (rad/s)
@@ -255,7 +263,7 @@ pub struct CodesignInputs {
         unit = "rad/s",
         name = "band_lo_rad_s",
         default = Conditions::default().band.lo,
-        domain = Domain::NON_NEGATIVE,
+        domain = Domain::non_negative_up_to(ANGULAR_FREQUENCY_RAD_S),
         below = band_hi
     )]
     pub band_lo: f64,
@@ -275,46 +283,46 @@ pub struct CodesignInputs {
         unit = "mm",
         name = "kv_amp_mm",
         default = CoDesign::default().kv_amplitude,
-        domain = Domain::NON_NEGATIVE
+        domain = Domain::non_negative_up_to(LENGTH_MM)
     )]
     pub kv_amplitude: f64,
     /// full travel of the damper, peak to peak, for damper_length_mm (mm, not scaled; the thesis asks for 76.2)
-    #[input(unit = "mm", default = THESIS_STROKE, domain = Domain::NON_NEGATIVE)]
+    #[input(unit = "mm", default = THESIS_STROKE, domain = Domain::non_negative_up_to(LENGTH_MM))]
     pub stroke: f64,
     /// magnet density (kg/m3; sintered NdFeB)
     #[input(
         unit = "kg/m3",
         default = Densities::default().magnet,
-        domain = Domain::NON_NEGATIVE
+        domain = Domain::non_negative_up_to(DENSITY_KG_PER_M3)
     )]
     pub magnet_density: f64,
     /// density of the poles and the conductor tube (kg/m3; low-carbon steel)
     #[input(
         unit = "kg/m3",
         default = Densities::default().iron,
-        domain = Domain::NON_NEGATIVE
+        domain = Domain::non_negative_up_to(DENSITY_KG_PER_M3)
     )]
     pub iron_density: f64,
     /// copper density (kg/m3)
     #[input(
         unit = "kg/m3",
         default = Densities::default().copper,
-        domain = Domain::NON_NEGATIVE
+        domain = Domain::non_negative_up_to(DENSITY_KG_PER_M3)
     )]
     pub copper_density: f64,
     /// density of the rod inside the armature (kg/m3; aluminium, as the thesis's)
-    #[input(unit = "kg/m3", default = ALUMINIUM_DENSITY, domain = Domain::NON_NEGATIVE)]
+    #[input(unit = "kg/m3", default = ALUMINIUM_DENSITY, domain = Domain::non_negative_up_to(DENSITY_KG_PER_M3))]
     pub shaft_density: f64,
     /// convective coefficient h of the stator's outer surface for temperature_rise_K (W/(m2 K); 25: free convection ends, forced begins, Incropera table 1.1)
     #[input(
         unit = "W/(m2 K)",
         name = "heat_transfer_W_per_m2_K",
         default = DEFAULT_HEAT_TRANSFER,
-        domain = Domain::POSITIVE
+        domain = Domain::positive_up_to(HEAT_TRANSFER_W_PER_M2_K)
     )]
     pub heat_transfer: f64,
     /// peak current density over the RMS one (3: a Gaussian response's three standard deviations)
-    #[input(default = DEFAULT_PEAK_FACTOR, domain = Domain::POSITIVE)]
+    #[input(default = DEFAULT_PEAK_FACTOR, domain = Domain::positive_up_to(RATIO))]
     pub peak_factor: f64,
 }
 

@@ -125,6 +125,7 @@ pub fn evaluate(plan: &Plan, how: &Evaluation) -> Result<Rows> {
                     design: &plan.design,
                     range: 0..plan.design.len(),
                     progress: how.progress,
+                    cancel: None,
                 };
                 engine::check(&run)?;
                 engine::execute(&run, &Nothing, Box::new(Nothing), Some(&mut rows))?;

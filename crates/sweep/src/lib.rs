@@ -19,7 +19,9 @@
 //! - optimises any model over the same flags with NSGA-II, against any of its columns and under
 //!   constraints on them, with checkpoints ([`optimize`]);
 //! - splits a sweep into contiguous shards with manifests, and merges or resumes them
-//!   ([`shard`], [`merge`]); [`run`] puts it together for a destination.
+//!   ([`shard`], [`merge`]), one writer per shard of a directory ([`lock`]); [`run`] puts it
+//!   together for a destination, stops at a block when cancelled, and removes the temporary
+//!   files of dead runs ([`sink::stale`]).
 //!
 //! A model never sees flags, files or threads; a sink never sees a model. The crate knows no
 //! command-line parser: its errors ([`SweepError`]) say which flag was wrong, and whether the
@@ -30,6 +32,7 @@ pub mod design;
 pub mod design_file;
 pub mod engine;
 pub mod error;
+pub mod lock;
 pub mod merge;
 pub mod optimize;
 pub mod param;

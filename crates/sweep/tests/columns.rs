@@ -78,6 +78,7 @@ fn collected(threads: usize, stop: Option<Arc<AtomicBool>>) -> hevis_sweep::Resu
             design: &plan.design,
             range: 0..plan.design.len(),
             progress: false,
+            cancel: None,
         };
         collect(&run, &plan.layout, stop).map(|c| c.columns.columns)
     })

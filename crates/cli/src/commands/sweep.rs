@@ -14,6 +14,8 @@ use clap::{Arg, ArgAction, ArgMatches, Command};
 use hevis_model::Model;
 use hevis_sweep::{run, Destination, Plan, Points, Request, RunOptions};
 use std::path::PathBuf;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
 
 /// The `sweep` subcommand with one sub-subcommand per model.
 pub fn command() -> Command {
@@ -35,7 +37,16 @@ fn model_command(model: &dyn Model) -> Command {
             "Sweep {} (every flag takes a spec: 0.6, lin:A:B:N, log:A:B:N, list:A,B,C)",
             model.about()
         ))
-        .allow_negative_numbers(true);
+        .allow_negative_numbers(true)
+        .after_help(
+            "Allowed values: a quantity with no upper bound in physics (a length, a current, a \
+             stiffness, a ratio) has one far beyond any device (10 m, 10 kA, 1e10 N/m, 1e6), \
+             which keeps the arithmetic finite; a row whose promised result is still not finite \
+             is written failed, naming the column.\n\
+             SIGINT, SIGTERM or SIGHUP stops the run at the next block: no partial file is left, \
+             one line says what is complete (an --out-dir run resumes when rerun), exit 130, 143 \
+             or 129.",
+        );
     for input in model.inputs() {
         cmd = cmd.arg(input_arg(input, "SPEC"));
     }
@@ -77,6 +88,17 @@ pub fn run_command(
     m: &ArgMatches,
     err: &mut (dyn std::io::Write + Send),
 ) -> Result<()> {
+    run_cancellable(name, m, None, err)
+}
+
+/// Runs `hevis sweep NAME` with its matches, stopping at the next block once `cancel` is set
+/// (the binary sets it on SIGINT, SIGTERM and SIGHUP).
+pub fn run_cancellable(
+    name: &str,
+    m: &ArgMatches,
+    cancel: Option<Arc<AtomicBool>>,
+    err: &mut (dyn std::io::Write + Send),
+) -> Result<()> {
     let model = models::find(name).ok_or_else(|| UsageError(format!("unknown model '{name}'")))?;
     let request = Request {
         specs: given(m, model.inputs()),
@@ -108,6 +130,7 @@ pub fn run_command(
         threads: m.get_one::<usize>("threads").copied(),
         progress: !quiet && std::io::IsTerminal::is_terminal(&std::io::stderr()),
         quiet,
+        cancel,
     };
     run(&plan, &options, &|k| std::env::var(k).ok(), err)?;
     Ok(())

@@ -60,7 +60,14 @@ fn cel_special(kc: f64, p: f64, c: f64, s: f64) -> f64 {
             return f64::INFINITY.copysign(s * sign_p);
         }
         // c ∫ cos φ / (cos²φ + p sin²φ) dφ = c ∫_0^1 du / (1 - (1 - p) u²)
-        return c * cos_over_quadratic(p);
+        let integral = cos_over_quadratic(p);
+        // c = s = 0: the integrand vanishes identically, also where the integral diverges
+        // (p = 0), so the value is 0, not 0 times infinity.
+        return if c == 0.0 && integral.is_infinite() {
+            c
+        } else {
+            c * integral
+        };
     }
     // 0 < kc <= 1 here, so p is 0 or infinite, or c or s is infinite.
     if p == 0.0 {

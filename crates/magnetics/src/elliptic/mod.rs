@@ -28,8 +28,9 @@
 //! - `p = 0, s = 0` is finite: `cel(kc, 0, c, 0) = c K(kc)`; it occurs on a cylinder's side surface.
 //! - Divergent cases return an infinity of the sign of the divergent part: `kc = 0` with
 //!   `s != 0` gives `sign(s) sign(p) ∞` (logarithmic divergence at φ = pi/2; `sign(p)` read as
-//!   `+1` for `p = 0`); `p = 0` with `s != 0` gives `sign(s) ∞`. `kc = 0` with `s = 0` is finite and
-//!   evaluated in closed form. `|kc| = ∞` and `|p| = ∞` give `0`. A NaN argument, or an infinite
+//!   `+1` for `p = 0`); `p = 0` with `s != 0` gives `sign(s) ∞`. `kc = 0` with `s = 0` is `c` times a
+//!   closed form, finite for `p != 0`; at `p = 0` it diverges as `sign(c) ∞`, and is `0` for
+//!   `c = s = 0` (the integrand vanishes). `|kc| = ∞` and `|p| = ∞` give `0`. A NaN argument, or an infinite
 //!   `c` or `s`, gives NaN.
 //!
 //! # Accuracy

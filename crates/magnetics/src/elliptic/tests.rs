@@ -78,6 +78,12 @@ fn special_cases() {
     assert!(close(cel(0.5, 0.0, 2.0, 0.0), 2.0 * ellip_k_kc(0.5), 1e-16));
     // kc = 0, s = 0: c ∫ cos/(cos² + p sin²) = atan(sqrt(p - 1))/sqrt(p - 1) at p = 2.
     assert!(close(cel(0.0, 2.0, 1.0, 0.0), PI / 4.0, 1e-16));
+    // kc = p = 0 (found by fuzzing): c = s = 0 is the zero integrand, c != 0 diverges.
+    assert_eq!(cel(0.0, 0.0, 0.0, 0.0), 0.0);
+    assert_eq!(cel(0.0, 0.0, -2.0, 0.0), f64::NEG_INFINITY);
+    let mut out = [f64::NAN; 2];
+    cel_batch(&[0.0, 0.0], &[0.0, 0.0], &[0.0, 1.0], &[0.0, 0.0], &mut out);
+    assert_eq!(out, [0.0, f64::INFINITY]);
     assert!(cel(f64::NAN, 1.0, 1.0, 1.0).is_nan());
     assert_eq!(cel(f64::INFINITY, 1.0, 1.0, 1.0), 0.0);
 }
