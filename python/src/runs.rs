@@ -143,6 +143,7 @@ pub fn _sweep<'py>(
         samples,
         seed,
         columns,
+        points: None,
     };
     let plan = Plan::new(model, &request).map_err(value_error)?;
     let pool = pool(threads)?;
