@@ -42,7 +42,7 @@ pub enum Command {
     Force(ForceArgs),
     /// Merge sweep shards (with their manifests) into the table an unsharded run writes.
     Merge(MergeArgs),
-    /// Draw a table hevis wrote (CSV) as a line plot, heat map, scatter or front, to SVG or PNG.
+    /// Draw a table hevis wrote (CSV, Parquet or MCAP) as a line plot, heat map, scatter or front, to SVG or PNG.
     Plot(Box<PlotArgs>),
     /// Time-domain simulations.
     #[command(subcommand)]
@@ -138,7 +138,7 @@ pub struct MergeArgs {
     after_help = "Examples:\n  hevis plot sweep.csv --x b_over_a --y d_over_c --color force_variation_N --where e_mm=20 --contour force0_N=600 -o map.png\n  hevis plot front.csv --x ride_comfort --y road_holding --color power_W --highlight 3 -o front.svg\n  hevis plot bode.csv --x freq_hz --y transmissibility --group controller --logx --logy -o bode.svg"
 )]
 pub struct PlotArgs {
-    /// The table (CSV written by hevis).
+    /// The table hevis wrote: CSV, Parquet (.parquet) or MCAP (.mcap), by its extension.
     pub file: PathBuf,
     /// Output picture, SVG or PNG by its extension.
     #[arg(short = 'o', long = "output")]
@@ -177,7 +177,7 @@ pub struct PlotArgs {
     /// Which heat-map cell is marked as the best: max, min or none.
     #[arg(long, value_enum, default_value = "max")]
     pub best: PlotBest,
-    /// Title over the plot.
+    /// Title over the plot; by default the command line in the file's metadata (Parquet, MCAP).
     #[arg(long)]
     pub title: Option<String>,
     /// Width in pixels.

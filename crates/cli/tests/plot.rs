@@ -177,3 +177,127 @@ fn bad_input_exits_2_on_one_line_and_writes_nothing() {
     );
     assert!(!std::path::Path::new("map.jpg").exists());
 }
+
+/// Column `c` of `a` and `b` hold the same cells (NaN equal to NaN).
+fn same_cells(a: &hevis_plot::Column, b: &hevis_plot::Column) -> bool {
+    use hevis_plot::Column::{Numeric, Text};
+    match (a, b) {
+        (Numeric(x), Numeric(y)) => {
+            x.len() == y.len()
+                && x.iter()
+                    .zip(y)
+                    .all(|(p, q)| p == q || (p.is_nan() && q.is_nan()))
+        }
+        (Text(x), Text(y)) => x == y,
+        _ => false,
+    }
+}
+
+#[test]
+fn parquet_and_mcap_read_as_the_csv_does_with_the_title_from_the_metadata() {
+    let dir = tempfile::tempdir().unwrap();
+    let sweep = [
+        "sweep",
+        "stack",
+        "--b-over-a",
+        "lin:0.3:0.7:3",
+        "--d-over-c",
+        "list:0.1,0.4",
+        "--e-mm",
+        "list:10,20",
+        "-q",
+    ];
+    let mut tables = Vec::new();
+    for ext in ["csv", "parquet", "mcap"] {
+        let path = dir.path().join(format!("sweep.{ext}"));
+        let out = hevis().args(sweep).arg("-o").arg(&path).output().unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        tables.push(hevis_plot::Table::read(&path).unwrap());
+    }
+    let csv = &tables[0];
+    assert_eq!(csv.len(), 12);
+    for (t, ext) in tables[1..].iter().zip(["parquet", "mcap"]) {
+        assert_eq!(
+            t.names(),
+            csv.names(),
+            "{ext}: columns or their order differ"
+        );
+        assert_eq!(t.len(), csv.len(), "{ext}");
+        for name in csv.names() {
+            assert!(
+                same_cells(t.column(name).unwrap(), csv.column(name).unwrap()),
+                "{ext}: column {name} differs"
+            );
+        }
+        let title = t
+            .title
+            .as_deref()
+            .unwrap_or_else(|| panic!("{ext}: no title"));
+        assert!(
+            title.contains("sweep stack") && title.contains("--e-mm"),
+            "{ext}: title {title}"
+        );
+    }
+
+    // The title reaches the picture, and --title overrides it.
+    let svg = dir.path().join("map.svg");
+    let plot = |extra: &[&str]| {
+        let out = hevis()
+            .arg("plot")
+            .arg(dir.path().join("sweep.mcap"))
+            .args([
+                "--x",
+                "b_over_a",
+                "--y",
+                "d_over_c",
+                "--color",
+                "force_variation_N",
+                "--where",
+                "e_mm=20",
+                "-o",
+            ])
+            .arg(&svg)
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        std::fs::read_to_string(&svg).unwrap()
+    };
+    assert!(plot(&[]).contains("sweep stack"));
+    let own = plot(&["--title", "my map"]);
+    assert!(own.contains("my map") && !own.contains("sweep stack"));
+}
+
+#[test]
+fn garbage_parquet_and_mcap_are_one_line_errors_with_no_output() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("map.svg");
+    for ext in ["parquet", "mcap"] {
+        let bad = dir.path().join(format!("bad.{ext}"));
+        std::fs::write(&bad, b"b_over_a,d_over_c\n0.3,0.1\n").unwrap();
+        usage_error(
+            &[
+                "plot",
+                bad.to_str().unwrap(),
+                "--x",
+                "b_over_a",
+                "--y",
+                "d_over_c",
+                "-o",
+                out.to_str().unwrap(),
+            ],
+            bad.to_str().unwrap(),
+        );
+        assert!(!out.exists(), "{ext}: an output was left");
+    }
+    let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+    assert_eq!(names.len(), 2, "temporary files left: {names:?}");
+}

@@ -1,6 +1,7 @@
 //! hevis-plot: the views a designer looks at, drawn from hevis's own tables.
 //!
-//! A [`Table`] read from a CSV file written by hevis is drawn by [`render`] following a
+//! A [`Table`] read from a CSV, Parquet or MCAP file written by hevis ([`Table::read`], by the
+//! file's extension) is drawn by [`render`] following a
 //! [`PlotSpec`]: line plots (one line per `group` value, log axes), heat maps of grid sweeps
 //! (cells from the grid, a colour bar, contour lines, the best cell marked), scatter plots of
 //! sampled designs and fronts of `optimize` files (dominated rows, `rank > 0`, drawn faint).
@@ -11,10 +12,12 @@
 
 mod draw;
 mod grid;
+mod read;
 mod table;
 
 pub use draw::{render, write_plot, Format, Image};
 pub use grid::{contour_segments, Grid};
+pub use read::Source;
 pub use table::{axis_label, format_value, parse_number, Column, Table};
 
 /// Errors of reading, slicing and drawing a table.

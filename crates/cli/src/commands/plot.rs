@@ -1,4 +1,5 @@
-//! `hevis plot FILE`: the flags mapped onto a `hevis_plot::PlotSpec`, the table read and drawn.
+//! `hevis plot FILE`: the flags mapped onto a `hevis_plot::PlotSpec`, the table (CSV, Parquet or MCAP, by
+//! extension) read and drawn.
 
 use crate::args::{PlotArgs, PlotBest, PlotKind};
 use crate::UsageError;
@@ -68,18 +69,7 @@ pub fn run(a: &PlotArgs, err: &mut impl Write) -> anyhow::Result<()> {
     };
     // The format is checked before the table is read: a wrong extension costs nothing.
     hevis_plot::Format::from_path(&a.output).map_err(classify)?;
-    let is_mcap = a
-        .file
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("mcap"));
-    if is_mcap {
-        return Err(UsageError(format!(
-            "{}: hevis plot reads CSV tables (write the sweep with a .csv output)",
-            a.file.display()
-        ))
-        .into());
-    }
-    let table = Table::read_csv(&a.file).map_err(classify)?;
+    let table = Table::read(&a.file).map_err(classify)?;
     hevis_plot::write_plot(&table, &spec, &a.output).map_err(classify)?;
     writeln!(err, "wrote {}", a.output.display())?;
     Ok(())
