@@ -520,7 +520,8 @@ where
         .x_label_area_size((50.0 * s) as u32)
         .y_label_area_size((75.0 * s) as u32);
     if let Some(t) = &job.title {
-        b.caption(t, (FAMILY, 20.0 * s));
+        let (text, size) = fit_title(t, area.dim_in_pixel().0 as f64, s);
+        b.caption(text, (FAMILY, size));
     }
     let mut c = b.build_cartesian_2d(xr, yr).map_err(fail)?;
     let fmt = |v: &f64| format_value(*v);
@@ -761,4 +762,19 @@ pub fn write_plot(table: &Table, spec: &PlotSpec, path: &Path) -> Result<(), Err
         let _ = std::fs::remove_file(&tmp);
         werr(e)
     })
+}
+
+/// A title that fits `width` pixels: 20 px (times `s`), shrunk down to 12 px for a long one (a
+/// file's command line), then cut with an ellipsis. DejaVu Sans averages under 0.6 em a glyph.
+fn fit_title(title: &str, width: f64, s: f64) -> (String, f64) {
+    const EM: f64 = 0.6;
+    let room = 0.95 * width;
+    let chars = title.chars().count().max(1) as f64;
+    let size = (room / (EM * chars)).clamp(12.0 * s, 20.0 * s);
+    let fits = (room / (EM * size)) as usize;
+    if title.chars().count() <= fits {
+        return (title.to_string(), size);
+    }
+    let cut: String = title.chars().take(fits.saturating_sub(1)).collect();
+    (format!("{}\u{2026}", cut.trim_end()), size)
 }
