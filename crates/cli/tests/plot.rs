@@ -301,3 +301,19 @@ fn garbage_parquet_and_mcap_are_one_line_errors_with_no_output() {
     let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
     assert_eq!(names.len(), 2, "temporary files left: {names:?}");
 }
+
+#[test]
+fn an_optimize_mcap_reads_its_front_not_its_hypervolume_channel() {
+    // The docs' Table 4.2 front: rows on one channel, the hypervolume history on another.
+    let path = format!(
+        "{}/../../docs/suspension_front_table_4_2.mcap",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    let t = hevis_plot::Table::read(std::path::Path::new(&path)).unwrap();
+    assert_eq!(t.len(), 100);
+    assert!(t.names().iter().any(|n| n == "rank"));
+    assert!(t.column("ride_comfort").is_ok() && t.column("power_W").is_ok());
+    assert!(t.column("hypervolume").is_err() && t.column("generation").is_err());
+    let title = t.title.as_deref().unwrap();
+    assert!(title.contains("optimize suspension"), "{title}");
+}
