@@ -109,6 +109,7 @@ fn columns_hold_the_csv_cells_to_the_bit() {
         threads: Some(1),
         progress: false,
         quiet: true,
+        cancel: None,
     };
     run(&plan(), &options, &|_| None, &mut std::io::sink()).unwrap();
     let text = std::fs::read_to_string(&path).unwrap();

@@ -105,6 +105,7 @@ fn write(plan: &Plan, path: &Path, shard: Option<&str>) {
         threads: Some(2),
         progress: false,
         quiet: true,
+        cancel: None,
     };
     run(plan, &options, &|_| None, &mut std::io::sink()).unwrap();
 }

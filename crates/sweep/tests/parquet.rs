@@ -110,6 +110,7 @@ fn write(plan: &Plan, path: &Path, threads: usize, shard: Option<&str>) {
         threads: Some(threads),
         progress: false,
         quiet: true,
+        cancel: None,
     };
     run(plan, &options, &|_| None, &mut std::io::sink()).unwrap();
 }
@@ -276,6 +277,7 @@ fn parquet_cannot_stream_to_stdout() {
         threads: Some(1),
         progress: false,
         quiet: true,
+        cancel: None,
     };
     let err = run(&plan, &options, &|_| None, &mut std::io::sink()).unwrap_err();
     assert!(err.is_usage());
