@@ -15,6 +15,8 @@ Bodies (SI units, keyword arguments):
 Models (the same names, units and defaults as ``hevis sweep MODEL --help``):
     models(), inputs(model), outputs(model), describe(model)
     sweep(model, **inputs) -> Table, optimize(model, **inputs) -> OptimizeResult
+    sensitivity(model, **inputs) -> SensitivityResult (Sobol indices)
+    tolerance(model, tol=, require=, **inputs) -> ToleranceResult (spread and yield)
 
 A bad value raises ValueError (or TypeError for a wrong type) with the one-line message the
 command line prints; an unknown input name raises KeyError.
@@ -34,6 +36,7 @@ from ._hevis import (
 )
 from ._models import Input, Output, describe, inputs, outputs
 from ._runs import OptimizeResult, Table, optimize, sweep
+from ._studies import SensitivityResult, ToleranceResult, sensitivity, tolerance
 
 __all__ = [
     "Coil",
@@ -41,7 +44,9 @@ __all__ = [
     "Magnet",
     "OptimizeResult",
     "Output",
+    "SensitivityResult",
     "Table",
+    "ToleranceResult",
     "__version__",
     "cel",
     "cylinder_field",
@@ -55,5 +60,7 @@ __all__ = [
     "models",
     "optimize",
     "outputs",
+    "sensitivity",
     "sweep",
+    "tolerance",
 ]

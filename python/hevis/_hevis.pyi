@@ -143,6 +143,52 @@ def _optimize(
     selection: str = "front",
     threads: Optional[int] = None,
 ) -> Tuple[List[Tuple[str, Any]], List[Tuple[str, Any]], Dict[str, Any]]: ...
+def _sensitivity(
+    model: str,
+    specs: Dict[str, str],
+    options: Dict[str, str],
+    distributions: List[Tuple[str, str]],
+    samples: Optional[int] = None,
+    seed: Optional[int] = None,
+    second_order: bool = False,
+    bootstrap: Optional[int] = None,
+    confidence: Optional[float] = None,
+    outputs: Optional[List[str]] = None,
+    design: Optional[str] = None,
+    samples_out: Optional[str] = None,
+    threads: Optional[int] = None,
+) -> Tuple[List[Tuple[str, Any]], List[Tuple[str, Any]], Dict[str, Any]]:
+    """``hevis.sensitivity``'s engine (``hevis sensitivity MODEL``): ``specs`` and ``options``
+    as the CLI's flag texts (in each flag's unit), ``distributions`` as ``(input,
+    "normal:MEAN:SD")`` pairs; ``samples`` base points N (1024), ``seed`` (0), ``bootstrap``
+    resamples (100), ``confidence`` level (0.95); ``None`` is the CLI's default. Returns the
+    columns ``output, factor, S1, S1_conf, ST, ST_conf`` (dimensionless indices and interval
+    half-widths), the second-order columns ``output, factor_i, factor_j, S2, S2_conf`` (empty
+    without ``second_order``) and the metadata. Raises ``ValueError`` with the CLI's message."""
+
+def _tolerance(
+    model: str,
+    specs: Dict[str, str],
+    options: Dict[str, str],
+    tolerances: List[str],
+    requirements: List[str],
+    distribution: Optional[str] = None,
+    samples: Optional[int] = None,
+    seed: Optional[int] = None,
+    confidence: Optional[float] = None,
+    design: Optional[str] = None,
+    samples_out: Optional[str] = None,
+    threads: Optional[int] = None,
+) -> Tuple[List[Tuple[str, Any]], Dict[str, Any]]:
+    """``hevis.tolerance``'s engine (``hevis tolerance MODEL``): the nominal design of ``specs``
+    (constants, in each flag's unit) built ``samples`` times (10000) with ``tolerances``
+    (``"INPUT=±X%"`` or ``"INPUT=±X"`` in the flag's unit, optionally ``:normal``/``:uniform``;
+    normal X is 3 sigma) scattered by ``distribution`` (``"normal"``), against
+    ``requirements`` (``"COL>=V"`` in the column's unit); ``seed`` (0), ``confidence`` (0.95).
+    Returns the columns ``output, nominal, mean, sd, p1, p5, p50, p95, p99, count, yield,
+    yield_low, yield_high`` (each output's statistics in its unit; the yield a fraction, NaN
+    without requirements) and the metadata. Raises ``ValueError`` with the CLI's message."""
+
 def _time_cel_batch(
     kc: npt.NDArray[np.float64],
     p: npt.NDArray[np.float64],

@@ -7,7 +7,8 @@
 //! - [`kernels`]: `cel`, `ellipk`, `ellipe`, `ellippi`, `cylinder_field`;
 //! - [`bodies`]: `Magnet`, `Coil`, `field`, `force`;
 //! - [`models`]: `models`, and each model's table for `inputs`, `outputs`, `describe`;
-//! - [`runs`]: `sweep` and `optimize` through the sweep and optimisation engines.
+//! - [`runs`]: `sweep` and `optimize` through the sweep and optimisation engines;
+//! - [`studies`]: `sensitivity` and `tolerance` through the uncertainty studies.
 #![deny(missing_docs)]
 
 pub mod arrays;
@@ -16,6 +17,7 @@ pub mod broadcast;
 pub mod kernels;
 pub mod models;
 pub mod runs;
+pub mod studies;
 
 use pyo3::prelude::*;
 
@@ -36,6 +38,8 @@ fn _hevis(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(models::_describe, m)?)?;
     m.add_function(wrap_pyfunction!(runs::_sweep, m)?)?;
     m.add_function(wrap_pyfunction!(runs::_optimize, m)?)?;
+    m.add_function(wrap_pyfunction!(studies::_sensitivity, m)?)?;
+    m.add_function(wrap_pyfunction!(studies::_tolerance, m)?)?;
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     Ok(())
 }

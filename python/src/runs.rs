@@ -30,7 +30,7 @@ use std::sync::Arc;
 use std::time::Duration;
 
 /// The message the CLI prints for `e` (anyhow's `{:#}`: the error and its sources).
-fn message(e: &(dyn std::error::Error + 'static)) -> String {
+pub(crate) fn message(e: &(dyn std::error::Error + 'static)) -> String {
     let mut text = e.to_string();
     let mut source = e.source();
     while let Some(s) = source {
@@ -85,7 +85,7 @@ fn interruptible<T: Send>(
     }
 }
 
-fn pool(threads: Option<usize>) -> PyResult<rayon::ThreadPool> {
+pub(crate) fn pool(threads: Option<usize>) -> PyResult<rayon::ThreadPool> {
     let threads = match threads {
         Some(0) => {
             return Err(PyValueError::new_err(
@@ -143,6 +143,7 @@ pub fn _sweep<'py>(
         samples,
         seed,
         columns,
+        points: None,
     };
     let plan = Plan::new(model, &request).map_err(value_error)?;
     let pool = pool(threads)?;

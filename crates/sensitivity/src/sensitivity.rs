@@ -48,6 +48,13 @@ pub struct SensitivityRequest {
 /// Base points when `--samples` is not given.
 pub const DEFAULT_BASE: u64 = 1024;
 
+/// Bootstrap resamples when `--bootstrap` is not given.
+pub const DEFAULT_BOOTSTRAP: usize = 100;
+
+/// Confidence level of the intervals when `--confidence` is not given (also the tolerance
+/// study's yield interval).
+pub const DEFAULT_CONFIDENCE: f64 = 0.95;
+
 /// One factor of a study.
 #[derive(Clone, Debug)]
 pub struct Factor {

@@ -32,6 +32,12 @@ use std::sync::Arc;
 /// The quantiles reported, as fractions.
 pub const QUANTILES: [f64; 5] = [0.01, 0.05, 0.50, 0.95, 0.99];
 
+/// Builds when `--samples` is not given.
+pub const DEFAULT_BUILDS: u64 = 10_000;
+
+/// Distribution of a tolerance that names none when `--tol-distribution` is not given.
+pub const DEFAULT_DISTRIBUTION: &str = "normal";
+
 /// The fewest builds a study accepts: the 1 % and 99 % quantiles need a hundred.
 pub const MIN_BUILDS: u64 = 100;
 

@@ -13,7 +13,7 @@ use crate::UsageError;
 use anyhow::Result;
 use clap::{Arg, ArgAction, ArgMatches, Command};
 use hevis_model::Model;
-use hevis_sensitivity::sensitivity::DEFAULT_BASE;
+use hevis_sensitivity::sensitivity::{DEFAULT_BASE, DEFAULT_BOOTSTRAP, DEFAULT_CONFIDENCE};
 use hevis_sensitivity::{sensitivity, Evaluation, SensitivityRequest, SensitivityResult};
 use hevis_sweep::sink::parquet::ColumnKind;
 use hevis_sweep::sink::records::{write_records, Records};
@@ -98,8 +98,14 @@ pub fn run_command(name: &str, m: &ArgMatches, err: &mut dyn Write) -> Result<()
         samples: m.get_one::<u64>("samples").copied(),
         seed: m.get_one::<u64>("seed").copied().unwrap_or(0),
         second_order: m.get_flag("second_order"),
-        bootstrap: m.get_one::<usize>("bootstrap").copied().unwrap_or(100),
-        confidence: m.get_one::<f64>("confidence").copied().unwrap_or(0.95),
+        bootstrap: m
+            .get_one::<usize>("bootstrap")
+            .copied()
+            .unwrap_or(DEFAULT_BOOTSTRAP),
+        confidence: m
+            .get_one::<f64>("confidence")
+            .copied()
+            .unwrap_or(DEFAULT_CONFIDENCE),
         outputs: m
             .get_one::<String>("outputs")
             .map(|o| o.split(',').map(|s| s.trim().to_string()).collect()),

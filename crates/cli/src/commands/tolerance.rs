@@ -11,7 +11,8 @@ use super::study::{self, command_line, report, short, target};
 use anyhow::Result;
 use clap::{Arg, ArgAction, ArgMatches, Command};
 use hevis_model::Model;
-use hevis_sensitivity::tolerance::ToleranceResult;
+use hevis_sensitivity::sensitivity::DEFAULT_CONFIDENCE;
+use hevis_sensitivity::tolerance::{ToleranceResult, DEFAULT_BUILDS, DEFAULT_DISTRIBUTION};
 use hevis_sensitivity::{tolerance, Evaluation, ToleranceRequest};
 use hevis_sweep::sink::parquet::ColumnKind;
 use hevis_sweep::sink::records::{write_records, Records};
@@ -81,12 +82,18 @@ pub fn run_command(name: &str, m: &ArgMatches, err: &mut dyn Write) -> Result<()
         distribution: m
             .get_one::<String>("tol_distribution")
             .cloned()
-            .unwrap_or_else(|| "normal".to_string()),
-        samples: m.get_one::<u64>("samples").copied().unwrap_or(10_000),
+            .unwrap_or_else(|| DEFAULT_DISTRIBUTION.to_string()),
+        samples: m
+            .get_one::<u64>("samples")
+            .copied()
+            .unwrap_or(DEFAULT_BUILDS),
         seed: m.get_one::<u64>("seed").copied().unwrap_or(0),
         requirements: many("require"),
         design: m.get_one::<PathBuf>("design").cloned(),
-        confidence: m.get_one::<f64>("confidence").copied().unwrap_or(0.95),
+        confidence: m
+            .get_one::<f64>("confidence")
+            .copied()
+            .unwrap_or(DEFAULT_CONFIDENCE),
     };
     let quiet = m.get_flag("quiet");
     let format = m.get_one::<String>("format").map(String::as_str);
