@@ -23,7 +23,7 @@ def test_unknown_input_is_a_key_error_with_a_suggestion():
 @pytest.mark.parametrize(
     "kwargs,error,text",
     [
-        (dict(gap_mm=-3), ValueError, r"--gap-mm '-3': -3 is out of range: gap_mm must be > 0"),
+        (dict(gap_mm=-3), ValueError, r"--gap-mm '-3': -3 is out of range: gap_mm must be in \(0, 10000\]"),
         (dict(gap_mm=float("nan")), ValueError, "gap_mm is NaN"),
         (dict(gap_mm=[3.0, np.nan]), ValueError, "gap_mm is NaN"),
         (dict(gap_mm="abc"), ValueError, "'abc' is not a number"),
