@@ -11,6 +11,7 @@ use crate::models::find;
 use crate::runs::message;
 use hevis_sensitivity::sensitivity::{DEFAULT_BOOTSTRAP, DEFAULT_CONFIDENCE};
 use hevis_sensitivity::tolerance::{DEFAULT_BUILDS, DEFAULT_DISTRIBUTION};
+use hevis_sensitivity::DEFAULT_SEED;
 use hevis_sensitivity::{
     sensitivity, tolerance, Evaluation, SensitivityRequest, StudyError, ToleranceRequest,
 };
@@ -95,7 +96,7 @@ pub fn _sensitivity<'py>(
         design,
         distributions,
         samples,
-        seed: seed.unwrap_or(0),
+        seed: seed.unwrap_or(DEFAULT_SEED),
         second_order,
         bootstrap: bootstrap.unwrap_or(DEFAULT_BOOTSTRAP),
         confidence: confidence.unwrap_or(DEFAULT_CONFIDENCE),
@@ -211,7 +212,7 @@ pub fn _tolerance<'py>(
         tolerances,
         distribution: distribution.unwrap_or_else(|| DEFAULT_DISTRIBUTION.to_string()),
         samples: samples.unwrap_or(DEFAULT_BUILDS),
-        seed: seed.unwrap_or(0),
+        seed: seed.unwrap_or(DEFAULT_SEED),
         requirements,
         design,
         confidence: confidence.unwrap_or(DEFAULT_CONFIDENCE),

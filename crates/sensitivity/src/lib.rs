@@ -29,6 +29,10 @@ pub mod test_functions;
 pub mod tolerance;
 
 pub use error::{Result, StudyError};
+
+/// The seed of a study's draws (Sobol scrambling and bootstrap, or the builds' scatter) when
+/// none is given: the CLI's `--seed` and the Python package's `seed=None` both take it.
+pub const DEFAULT_SEED: u64 = 0;
 pub use evaluate::Evaluation;
 pub use sensitivity::{sensitivity, SensitivityRequest, SensitivityResult};
 pub use tolerance::{tolerance, ToleranceRequest, ToleranceResult};

@@ -315,15 +315,20 @@ fn parse_requirement(plan: &Plan, text: &str) -> Result<Requirement> {
     })
 }
 
-/// The value of a layout column on a row.
-fn column_value(plan: &Plan, rows: &Rows, r: usize, column: &str) -> f64 {
+/// Where a layout column's values come from (looked up once per requirement, not per build).
+fn column_source(plan: &Plan, column: &str) -> Source {
     let c = plan
         .layout
         .names
         .iter()
         .position(|n| *n == column)
-        .expect("a column of the layout");
-    match plan.layout.sources[c] {
+        .expect("a requirement's column was checked against the layout");
+    plan.layout.sources[c]
+}
+
+/// The value on row `r` of the column with `source`.
+fn column_value(rows: &Rows, r: usize, source: Source) -> f64 {
+    match source {
         Source::Output(j) => rows.output(r, j),
         Source::Input(i, _) => rows.input(r, i),
         // A sweep's layout has no extra columns; a status is no number.
@@ -447,11 +452,15 @@ pub fn tolerance(
     });
     let rows = evaluate(&plan, how)?;
     let builds = rows.len() as u64;
+    let sources: Vec<Source> = requirements
+        .iter()
+        .map(|q| column_source(&plan, q.column))
+        .collect();
     let mut passed = 0;
     for r in 0..rows.len() {
         let mut all = !rows.failed[r];
-        for q in requirements.iter_mut() {
-            let x = column_value(&plan, &rows, r, q.column);
+        for (q, &source) in requirements.iter_mut().zip(&sources) {
+            let x = column_value(&rows, r, source);
             let ok = !rows.failed[r] && !x.is_nan() && q.holds(x);
             q.met += u64::from(ok);
             all &= ok;

@@ -14,6 +14,7 @@ use anyhow::Result;
 use clap::{Arg, ArgAction, ArgMatches, Command};
 use hevis_model::Model;
 use hevis_sensitivity::sensitivity::{DEFAULT_BASE, DEFAULT_BOOTSTRAP, DEFAULT_CONFIDENCE};
+use hevis_sensitivity::DEFAULT_SEED;
 use hevis_sensitivity::{sensitivity, Evaluation, SensitivityRequest, SensitivityResult};
 use hevis_sweep::sink::parquet::ColumnKind;
 use hevis_sweep::sink::records::{write_records, Records};
@@ -61,7 +62,7 @@ fn model_command(model: &dyn Model) -> Command {
         "SPEC",
     )
     .arg(Arg::new("samples").long("samples").value_name("N").value_parser(clap::value_parser!(u64)).help(format!("base points N of the Saltelli sample, best a power of two: N (k + 2) runs for k factors [default: {DEFAULT_BASE}]")))
-    .arg(Arg::new("seed").long("seed").value_name("S").value_parser(clap::value_parser!(u64)).help("seed of the Sobol scrambling and of the bootstrap [default: 0]"))
+    .arg(Arg::new("seed").long("seed").value_name("S").value_parser(clap::value_parser!(u64)).help(format!("seed of the Sobol scrambling and of the bootstrap [default: {DEFAULT_SEED}]")))
     .arg(Arg::new("distribution").long("distribution").value_name("INPUT=DIST").action(ArgAction::Append).help("a factor's distribution instead of uniform on its range: normal:MEAN:SD, uniform:A:B or loguniform:A:B (repeatable)"))
     .arg(Arg::new("outputs").long("outputs").value_name("A,B,..").help("the output columns to analyse [default: every output of the run]"))
     .arg(Arg::new("second_order").long("second-order").action(ArgAction::SetTrue).help("also the second-order indices (N (2k + 2) runs)"))
@@ -96,7 +97,7 @@ pub fn run_command(name: &str, m: &ArgMatches, err: &mut dyn Write) -> Result<()
         design: m.get_one::<PathBuf>("design").cloned(),
         distributions,
         samples: m.get_one::<u64>("samples").copied(),
-        seed: m.get_one::<u64>("seed").copied().unwrap_or(0),
+        seed: m.get_one::<u64>("seed").copied().unwrap_or(DEFAULT_SEED),
         second_order: m.get_flag("second_order"),
         bootstrap: m
             .get_one::<usize>("bootstrap")

@@ -13,6 +13,7 @@ use clap::{Arg, ArgAction, ArgMatches, Command};
 use hevis_model::Model;
 use hevis_sensitivity::sensitivity::DEFAULT_CONFIDENCE;
 use hevis_sensitivity::tolerance::{ToleranceResult, DEFAULT_BUILDS, DEFAULT_DISTRIBUTION};
+use hevis_sensitivity::DEFAULT_SEED;
 use hevis_sensitivity::{tolerance, Evaluation, ToleranceRequest};
 use hevis_sweep::sink::parquet::ColumnKind;
 use hevis_sweep::sink::records::{write_records, Records};
@@ -57,7 +58,7 @@ fn model_command(model: &dyn Model) -> Command {
     .arg(Arg::new("tol").long("tol").value_name("INPUT=±X%").action(ArgAction::Append).help("a tolerance: INPUT=±X% of the nominal value or INPUT=±X in the flag's unit (+- for ±), optionally :normal or :uniform after it; normal takes X as 3 standard deviations (repeatable)"))
     .arg(Arg::new("tol_distribution").long("tol-distribution").value_name("normal|uniform").help("distribution of a tolerance that names none [default: normal, X = 3 sigma]"))
     .arg(Arg::new("samples").long("samples").value_name("N").value_parser(clap::value_parser!(u64)).help("builds drawn [default: 10000]"))
-    .arg(Arg::new("seed").long("seed").value_name("S").value_parser(clap::value_parser!(u64)).help("seed of the draws [default: 0]"))
+    .arg(Arg::new("seed").long("seed").value_name("S").value_parser(clap::value_parser!(u64)).help(format!("seed of the draws [default: {DEFAULT_SEED}]")))
     .arg(Arg::new("require").long("require").value_name("COL>=VALUE").action(ArgAction::Append).help("a requirement on a number column: COL>=V, COL<=V, COL>V or COL<V, in the column's unit (repeatable)"))
     .arg(Arg::new("confidence").long("confidence").value_name("C").value_parser(clap::value_parser!(f64)).help("confidence level of the yield's interval [default: 0.95]"));
     study::output_args(
@@ -87,7 +88,7 @@ pub fn run_command(name: &str, m: &ArgMatches, err: &mut dyn Write) -> Result<()
             .get_one::<u64>("samples")
             .copied()
             .unwrap_or(DEFAULT_BUILDS),
-        seed: m.get_one::<u64>("seed").copied().unwrap_or(0),
+        seed: m.get_one::<u64>("seed").copied().unwrap_or(DEFAULT_SEED),
         requirements: many("require"),
         design: m.get_one::<PathBuf>("design").cloned(),
         confidence: m
