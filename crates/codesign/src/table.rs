@@ -16,7 +16,8 @@ use hevis_magnetics::tubular::table::{
     prototype_iron_permeability, prototype_smoothing, prototype_turns, DamperInductance, DamperIron,
 };
 use hevis_magnetics::tubular::{
-    Connection, Excitation, InductanceModel, MagnetMaterial, TubularDamper, PROTOTYPE_FILL_FACTOR,
+    Connection, Excitation, InductanceModel, MagnetMaterial, TubularDamper,
+    PROTOTYPE_COIL_TIME_CONSTANT_S, PROTOTYPE_FILL_FACTOR,
 };
 use hevis_magnetics::winding::{TurnsSpec, MAX_FILL_FACTOR};
 use hevis_model::bounds::{
@@ -147,7 +148,7 @@ pub struct CodesignInputs {
     #[input(default = DamperInductance::of(TubularDamper::default().inductance))]
     pub inductance: DamperInductance,
     /// L/R of one coil for --inductance alpha (s; the thesis quotes 0.00321; 0 = no inductance)
-    #[input(unit = "s", default = "0.00321", domain = Domain::non_negative_up_to(TIME_S))]
+    #[input(unit = "s", default = PROTOTYPE_COIL_TIME_CONSTANT_S, domain = Domain::non_negative_up_to(TIME_S))]
     pub coil_time_constant: f64,
     /// magnet remanence B_rem (T; N42)
     #[input(

@@ -68,6 +68,10 @@ pub struct TubularDamper {
 /// designed 275 turns of AWG 28 (the thesis does not give it).
 pub const PROTOTYPE_FILL_FACTOR: f64 = 0.68;
 
+/// The coil time constant L/R the thesis quotes for the prototype (s), the default of
+/// `--inductance alpha`'s `--coil-time-constant-s`.
+pub const PROTOTYPE_COIL_TIME_CONSTANT_S: f64 = 0.00321;
+
 impl Default for TubularDamper {
     fn default() -> Self {
         Self {

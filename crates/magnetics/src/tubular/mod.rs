@@ -46,7 +46,8 @@ pub mod table;
 pub use crate::materials::{AtanLaw, BhCurve, IronLaw, MaterialError};
 pub use circuit::{CircuitGeometry, CircuitSolution, MagnetMaterial};
 pub use damper::{
-    evaluate, evaluate_with, Evaluation, Excitation, Model, TubularDamper, PROTOTYPE_FILL_FACTOR,
+    evaluate, evaluate_with, Evaluation, Excitation, Model, TubularDamper,
+    PROTOTYPE_COIL_TIME_CONSTANT_S, PROTOTYPE_FILL_FACTOR,
 };
 pub use dynamic::{DynamicOptions, Workspace};
 pub use electrical::{InductanceModel, LoadChoice, LoadRule, SinusoidalResponse};

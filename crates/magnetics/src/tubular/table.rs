@@ -16,7 +16,9 @@
 use std::cell::RefCell;
 
 use super::circuit::MagnetMaterial;
-use super::damper::{Excitation, TubularDamper, PROTOTYPE_FILL_FACTOR};
+use super::damper::{
+    Excitation, TubularDamper, PROTOTYPE_COIL_TIME_CONSTANT_S, PROTOTYPE_FILL_FACTOR,
+};
 use super::dynamic::{DynamicOptions, Workspace};
 use super::electrical::InductanceModel;
 use super::linkage::FluxProfile;
@@ -232,7 +234,7 @@ pub struct DamperInputs {
     #[input(default = DamperInductance::of(TubularDamper::default().inductance))]
     pub inductance: DamperInductance,
     /// L/R of one coil for --inductance alpha (s; the thesis quotes 0.00321; 0 = no inductance)
-    #[input(unit = "s", default = "0.00321", domain = Domain::non_negative_up_to(TIME_S))]
+    #[input(unit = "s", default = PROTOTYPE_COIL_TIME_CONSTANT_S, domain = Domain::non_negative_up_to(TIME_S))]
     pub coil_time_constant: f64,
     /// magnet remanence B_rem (T; N42)
     #[input(
