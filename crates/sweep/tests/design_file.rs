@@ -167,6 +167,26 @@ fn rows_keep_the_files_order_and_other_inputs_their_flags() {
     assert_eq!(std::fs::read_to_string(dir.join("out2.csv")).unwrap(), text);
 }
 
+/// Parquet design files as pyarrow writes them (`scripts/reference_design_parquet.py`): snappy,
+/// its default, and the other common codecs, with a dictionary column of names and int64 whole
+/// numbers, all read as the same three points as the CSV file.
+#[test]
+fn parquet_design_files_of_other_writers_read_with_every_common_codec() {
+    let dir = Dir::new("codecs");
+    let csv = dir.file(
+        "d.csv",
+        "material,length_mm,segments\naluminium,300,4\nsteel,100,2\nsteel,250.5,7\n",
+    );
+    let expected = Plan::new(model(Bar), &request(&csv, &[])).unwrap();
+    let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/data");
+    for codec in ["snappy", "gzip", "lz4", "zstd", "none"] {
+        let file = data.join(format!("design_pyarrow_{codec}.parquet"));
+        let plan = Plan::new(model(Bar), &request(&file, &[]))
+            .unwrap_or_else(|e| panic!("{codec}: {e}"));
+        assert_eq!(plan.spec_hash, expected.spec_hash, "{codec}");
+    }
+}
+
 #[test]
 fn shards_of_a_design_file_merge_into_the_whole() {
     let dir = Dir::new("shards");
