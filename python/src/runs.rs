@@ -53,6 +53,16 @@ fn interruptible<T: Send>(
     stop: &AtomicBool,
     job: impl FnOnce() -> Result<T, SweepError> + Send,
 ) -> PyResult<T> {
+    interruptible_with(py, stop, job, value_error)
+}
+
+/// [`interruptible`] for a job with its own error type, turned into Python's by `to_python`.
+pub(crate) fn interruptible_with<T: Send, E: Send>(
+    py: Python<'_>,
+    stop: &AtomicBool,
+    job: impl FnOnce() -> Result<T, E> + Send,
+    to_python: impl FnOnce(E) -> PyErr,
+) -> PyResult<T> {
     let mut raised: Option<PyErr> = None;
     let result = py.detach(|| {
         std::thread::scope(|scope| {
@@ -80,7 +90,7 @@ fn interruptible<T: Send>(
     match (result, raised) {
         (_, Some(e)) => Err(e),
         (Ok(Ok(value)), None) => Ok(value),
-        (Ok(Err(e)), None) => Err(value_error(e)),
+        (Ok(Err(e)), None) => Err(to_python(e)),
         (Err(_), None) => Err(PyValueError::new_err("the run panicked")),
     }
 }

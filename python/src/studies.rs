@@ -8,7 +8,7 @@
 //! with the one-line message the CLI prints after `error: `.
 
 use crate::models::find;
-use crate::runs::message;
+use crate::runs::{interruptible_with, message};
 use hevis_sensitivity::sensitivity::{DEFAULT_BOOTSTRAP, DEFAULT_CONFIDENCE};
 use hevis_sensitivity::tolerance::{DEFAULT_BUILDS, DEFAULT_DISTRIBUTION};
 use hevis_sensitivity::DEFAULT_SEED;
@@ -22,6 +22,7 @@ use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
+use std::sync::atomic::AtomicBool;
 
 /// The CLI's message for `e`: a usage error's own text, any other with its sources.
 fn study_error(e: StudyError) -> PyErr {
@@ -102,16 +103,22 @@ pub fn _sensitivity<'py>(
         confidence: confidence.unwrap_or(DEFAULT_CONFIDENCE),
         outputs,
     };
-    let result = py
-        .detach(|| {
+    // Ctrl-C stops the evaluations at their next block and raises KeyboardInterrupt.
+    let stop = AtomicBool::new(false);
+    let result = interruptible_with(
+        py,
+        &stop,
+        || {
             let how = Evaluation {
                 threads,
                 progress: false,
                 samples_out: samples_out.as_deref().map(|p| (p, None)),
+                cancel: Some(&stop),
             };
             sensitivity(model, &req, &how)
-        })
-        .map_err(study_error)?;
+        },
+        study_error,
+    )?;
 
     let (mut output, mut factor) = (Vec::new(), Vec::new());
     let (mut s1, mut s1_conf, mut st, mut st_conf) = (vec![], vec![], vec![], vec![]);
@@ -217,16 +224,22 @@ pub fn _tolerance<'py>(
         design,
         confidence: confidence.unwrap_or(DEFAULT_CONFIDENCE),
     };
-    let result = py
-        .detach(|| {
+    // Ctrl-C stops the evaluations at their next block and raises KeyboardInterrupt.
+    let stop = AtomicBool::new(false);
+    let result = interruptible_with(
+        py,
+        &stop,
+        || {
             let how = Evaluation {
                 threads,
                 progress: false,
                 samples_out: samples_out.as_deref().map(|p| (p, None)),
+                cancel: Some(&stop),
             };
             tolerance(model, &req, &how)
-        })
-        .map_err(study_error)?;
+        },
+        study_error,
+    )?;
 
     let spreads = &result.spreads;
     let numbers = |f: &dyn Fn(&hevis_sensitivity::tolerance::Spread) -> f64| -> Vec<f64> {

@@ -22,6 +22,7 @@ pub const TARGETS: &[&str] = &[
     "constraint",
     "bh_table",
     "points",
+    "design",
     "manifest",
     "merge_csv",
     "merge_mcap",
@@ -36,6 +37,7 @@ pub fn run(name: &str, data: &[u8]) -> bool {
         "constraint" => constraint(data),
         "bh_table" => bh_table(data),
         "points" => points(data),
+        "design" => design(data),
         "manifest" => manifest(data),
         "merge_csv" => merge_shard(data, "csv"),
         "merge_mcap" => merge_shard(data, "mcap"),
@@ -180,6 +182,62 @@ pub fn bh_table(data: &[u8]) {
 pub fn points(data: &[u8]) {
     if let Ok(points) = parse_points("fuzz.csv", data) {
         assert!(points.iter().all(|(r, z)| r.is_finite() && z.is_finite()));
+    }
+}
+
+/// A design file of `--design FILE`: the first byte picks the model, the second whether the
+/// rest is a CSV or a Parquet file. An accepted table is rectangular, and every value lies in
+/// its input's domain (a choice's index among its names).
+pub fn design(data: &[u8]) {
+    use std::sync::OnceLock;
+    static DIR: OnceLock<Option<tempfile::TempDir>> = OnceLock::new();
+    let Some(dir) = DIR.get_or_init(|| tempfile::tempdir().ok()).as_ref() else {
+        return;
+    };
+    let Some((&first, rest)) = data.split_first() else {
+        return;
+    };
+    let Some((&format, contents)) = rest.split_first() else {
+        return;
+    };
+    let mut models = crate::models::all();
+    let model = models.swap_remove(first as usize % models.len());
+    let ext = if format % 2 == 0 { "csv" } else { "parquet" };
+    let path = dir.path().join(format!("design.{ext}"));
+    if std::fs::write(&path, contents).is_err() {
+        return;
+    }
+    let inputs = model.inputs();
+    let Ok(table) = hevis_sweep::design_file::read(&path, model.name(), inputs) else {
+        return;
+    };
+    let width = table.columns.len();
+    assert!(
+        width > 0 && table.rows > 0,
+        "an accepted design has no points"
+    );
+    assert_eq!(
+        table.values.len(),
+        table.rows * width,
+        "a ragged design table"
+    );
+    for (k, &v) in table.values.iter().enumerate() {
+        let input = &inputs[table.columns[k % width]];
+        match input.kind {
+            InputKind::Number(domain) => assert!(
+                domain.contains(v),
+                "row {} of an accepted design has {} = {v}, outside {}",
+                k / width + 1,
+                input.name,
+                domain.describe()
+            ),
+            InputKind::Choice(names) => assert!(
+                v >= 0.0 && (v as usize) < names.len() && v.fract() == 0.0,
+                "row {} of an accepted design has choice {} = {v}",
+                k / width + 1,
+                input.name
+            ),
+        }
     }
 }
 

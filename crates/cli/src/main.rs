@@ -9,6 +9,8 @@ use hevis_cli::UsageError;
 use hevis_sweep::SweepError;
 use std::io::Write;
 use std::process::ExitCode;
+use std::sync::atomic::AtomicBool;
+use std::sync::Arc;
 
 fn main() -> ExitCode {
     let matches = commands::command().get_matches();
@@ -17,28 +19,29 @@ fn main() -> ExitCode {
     let mut signals = None;
     let result = match matches.subcommand() {
         Some(("sweep", sweep)) => match sweep.subcommand() {
-            Some((model, flags)) => match Signals::install() {
-                Ok(installed) => {
-                    let flag = installed.flag();
-                    signals = Some(installed);
-                    commands::sweep::run_cancellable(model, flags, Some(flag), &mut err)
-                }
-                Err(e) => Err(anyhow::anyhow!("installing the signal handlers: {e}")),
-            },
+            Some((model, flags)) => with_signals(&mut signals, |flag| {
+                commands::sweep::run_cancellable(model, flags, Some(flag), &mut err)
+            }),
             None => {
                 Err(UsageError::new("hevis sweep needs a model (try hevis sweep --help)").into())
             }
         },
         Some(("sensitivity", study)) => match study.subcommand() {
-            Some((model, flags)) => commands::sensitivity::run_command(model, flags, &mut err),
+            Some((model, flags)) => with_signals(&mut signals, |flag| {
+                commands::sensitivity::run_command(model, flags, Some(&flag), &mut err)
+            }),
             None => Err(UsageError::new("hevis sensitivity needs a model").into()),
         },
         Some(("tolerance", study)) => match study.subcommand() {
-            Some((model, flags)) => commands::tolerance::run_command(model, flags, &mut err),
+            Some((model, flags)) => with_signals(&mut signals, |flag| {
+                commands::tolerance::run_command(model, flags, Some(&flag), &mut err)
+            }),
             None => Err(UsageError::new("hevis tolerance needs a model").into()),
         },
         Some(("optimize", optimize)) => match optimize.subcommand() {
-            Some((model, flags)) => commands::optimize::run_command(model, flags, &mut err),
+            Some((model, flags)) => with_signals(&mut signals, |flag| {
+                commands::optimize::run_command(model, flags, Some(&flag), &mut err)
+            }),
             None => Err(UsageError::new(
                 "hevis optimize needs a model (try hevis optimize --help)",
             )
@@ -72,6 +75,19 @@ fn main() -> ExitCode {
             }
         },
     }
+}
+
+/// Installs the signal handlers (kept in `signals` for the exit status) and runs `job` with
+/// the flag they set.
+fn with_signals(
+    signals: &mut Option<Signals>,
+    job: impl FnOnce(Arc<AtomicBool>) -> anyhow::Result<()>,
+) -> anyhow::Result<()> {
+    let installed =
+        Signals::install().map_err(|e| anyhow::anyhow!("installing the signal handlers: {e}"))?;
+    let flag = installed.flag();
+    *signals = Some(installed);
+    job(flag)
 }
 
 /// Whether a run stopped on a signal.

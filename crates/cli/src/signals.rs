@@ -1,11 +1,14 @@
-//! SIGINT, SIGTERM and SIGHUP for a sweep: the first sets the sweep's cancellation flag (the
+//! SIGINT, SIGTERM and SIGHUP for a long run: the first sets the sweep's cancellation flag (the
 //! engine stops at the next block, removes its temporary files and says what is complete) and
 //! records which signal it was, for the exit status `128 + signal` (130, 143, 129); a second
 //! one ends the process at once with that status, for a user who will not wait for a slow
 //! block (the next run in that directory removes what it left).
 //!
-//! Only `hevis sweep` installs these: the other commands keep the default dispositions, so a
-//! signal ends them as usual.
+//! The long commands install these: `hevis sweep`, `sensitivity`, `tolerance` (which stop at
+//! the next block of their evaluations, nothing written) and `optimize` (which stops between
+//! generations, writing its `--checkpoint` first so that `--resume` continues). The short
+//! commands keep the default dispositions, so a signal ends them as usual; the files they
+//! write are small and written whole by a rename.
 
 use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};

@@ -121,6 +121,11 @@ fn points() {
 }
 
 #[test]
+fn design() {
+    check("design");
+}
+
+#[test]
 fn manifest() {
     check("manifest");
 }

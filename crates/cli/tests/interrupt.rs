@@ -307,3 +307,73 @@ fn a_full_file_system_leaves_no_partial_file() {
         }
     }
 }
+
+/// A sensitivity study of the stack with `base` Saltelli base points (7 x base runs).
+fn big_sensitivity(base: u32) -> Vec<String> {
+    [
+        "sensitivity",
+        "stack",
+        "--b-over-a",
+        "lin:0.2:0.8:2",
+        "--d-over-c",
+        "lin:0.1:0.8:2",
+        "--e-mm",
+        "lin:5:25:2",
+        "--gap-mm",
+        "lin:2:6:2",
+        "--c-mm",
+        "lin:40:80:2",
+        "--samples",
+        &base.to_string(),
+        "-q",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect()
+}
+
+#[test]
+fn a_signal_stops_a_study_with_nothing_written() {
+    // With --samples-out the study writes while it evaluates: stopped while it writes, neither
+    // that file nor the indices exist, and no temporary file is left.
+    for (signal, code) in [("TERM", 143), ("INT", 130)] {
+        let dir = tempfile::tempdir().unwrap();
+        let mut args = big_sensitivity(1 << 20);
+        args.extend(["--samples-out", "points.csv", "-o", "indices.csv"].map(String::from));
+        let child = spawn(&args, dir.path());
+        interrupt_when_writing(&child, dir.path(), signal);
+        let out = child.wait_with_output().unwrap();
+        assert_eq!(out.status.code(), Some(code), "{signal}");
+        let line = one_line(&out);
+        assert!(line.contains("the study was stopped"), "{line}");
+        assert!(temporaries(dir.path()).is_empty(), "{signal}");
+        assert!(entries(dir.path()).is_empty(), "{:?}", entries(dir.path()));
+    }
+    // A tolerance study keeps its builds in memory: stopped midway, it writes nothing.
+    let dir = tempfile::tempdir().unwrap();
+    let args: Vec<String> = [
+        "tolerance",
+        "damper",
+        "--model",
+        "dynamic",
+        "--tol",
+        "brem_T=+-2%",
+        "--require",
+        "damping_short_N_s_per_m>=100",
+        "--samples",
+        "1000000",
+        "-q",
+        "-o",
+        "t.csv",
+    ]
+    .map(String::from)
+    .to_vec();
+    let child = spawn(&args, dir.path());
+    std::thread::sleep(Duration::from_millis(1500));
+    send(&child, "INT");
+    let out = child.wait_with_output().unwrap();
+    let line = one_line(&out);
+    assert_eq!(out.status.code(), Some(130), "{line}");
+    assert!(line.contains("the study was stopped"), "{line}");
+    assert!(entries(dir.path()).is_empty(), "{:?}", entries(dir.path()));
+}

@@ -405,6 +405,54 @@ fn a_killed_run_resumes_from_its_last_checkpoint() {
 }
 
 #[test]
+fn a_signal_stops_a_run_between_generations_with_its_checkpoint_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let d = dir.path();
+    let checkpoint = d.join("run.json");
+    let cp = checkpoint.to_str().unwrap().to_string();
+    let mut flags: Vec<String> = STACK_EXAMPLE.iter().map(|s| s.to_string()).collect();
+    flags.extend(["--population", "24", "--seed", "5"].map(String::from));
+    let child = std::process::Command::new(assert_cmd::cargo::cargo_bin("hevis"))
+        .arg("optimize")
+        .args(&flags)
+        .args(["--generations", "100000000", "--checkpoint", &cp])
+        .args(["--checkpoint-every", "100000000", "-q", "-o"])
+        .arg(d.join("front.csv"))
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    let sent = std::process::Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(sent.success());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(130), "{err}");
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(err.contains(&format!("--resume {cp}")), "{err}");
+    assert!(!d.join("front.csv").exists(), "no designs are written");
+    // The checkpoint the stop wrote resumes like one written on schedule.
+    let state: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(&checkpoint).unwrap()).expect("a whole checkpoint");
+    let generation = state["state"]["generation"].as_u64().unwrap();
+    assert!(generation >= 1, "generation {generation}");
+    let until = (generation + 3).to_string();
+    let run = |file: &str, extra: &[&str]| {
+        let mut all: Vec<&str> = flags.iter().map(String::as_str).collect();
+        all.extend(["--generations", &until]);
+        all.extend(extra);
+        optimize_into(d, file, &all)
+    };
+    assert_eq!(
+        run("resumed.csv", &["--resume", &cp]),
+        run("straight.csv", &[])
+    );
+}
+
+#[test]
 fn bad_optimize_input_is_one_line_and_exit_2() {
     let dir = tempfile::tempdir().unwrap();
     let d = dir.path();

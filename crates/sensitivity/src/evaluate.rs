@@ -9,6 +9,7 @@ use hevis_sweep::run::write_observed;
 use hevis_sweep::sink::{Block, BlockWriter, Encoder};
 use hevis_sweep::{Plan, SweepError};
 use std::path::Path;
+use std::sync::atomic::AtomicBool;
 
 /// Where the points go besides the study.
 #[derive(Clone, Debug, Default)]
@@ -20,6 +21,9 @@ pub struct Evaluation<'a> {
     /// Write every point to this file too, in this format (`csv`, `mcap`, `parquet`, or from
     /// the extension).
     pub samples_out: Option<(&'a Path, Option<&'a str>)>,
+    /// Set (by a signal handler, say) to stop at the next block with
+    /// [`hevis_sweep::SweepError::Interrupted`]; `None`: run to the end.
+    pub cancel: Option<&'a AtomicBool>,
 }
 
 /// The rows as a study keeps them: the inputs and outputs of every row, and its status.
@@ -118,14 +122,16 @@ pub fn evaluate(plan: &Plan, how: &Evaluation) -> Result<Rows> {
         .map_err(|e| SweepError::Request(format!("starting the worker threads: {e}")))?;
     pool.install(|| -> Result<()> {
         match how.samples_out {
-            Some((path, format)) => write_observed(plan, path, format, how.progress, &mut rows)?,
+            Some((path, format)) => {
+                write_observed(plan, path, format, how.progress, how.cancel, &mut rows)?
+            }
             None => {
                 let run = Run {
                     model: plan.model.as_ref(),
                     design: &plan.design,
                     range: 0..plan.design.len(),
                     progress: how.progress,
-                    cancel: None,
+                    cancel: how.cancel,
                 };
                 engine::check(&run)?;
                 engine::execute(&run, &Nothing, Box::new(Nothing), Some(&mut rows))?;

@@ -490,12 +490,14 @@ impl Writer<'_> {
 
 /// Evaluates the whole of `plan` into the file `path` (the format from `format` or the
 /// extension), showing every row, in index order, to `observer`: a study that writes the points
-/// it evaluates (`--samples-out`) and keeps what it needs of them. Nothing is printed.
+/// it evaluates (`--samples-out`) and keeps what it needs of them. Nothing is printed. Setting
+/// `cancel` stops it at the next block with [`SweepError::Interrupted`], the file not written.
 pub fn write_observed(
     plan: &Plan,
     path: &Path,
     format: Option<&str>,
     progress: bool,
+    cancel: Option<&AtomicBool>,
     observer: &mut dyn Observer,
 ) -> Result<()> {
     let writer = Writer {
@@ -503,7 +505,7 @@ pub fn write_observed(
         format: Format::resolve(format, Some(path))?,
         progress,
         quiet: true,
-        cancel: None,
+        cancel,
     };
     writer.file(
         path,

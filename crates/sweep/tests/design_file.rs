@@ -181,8 +181,8 @@ fn parquet_design_files_of_other_writers_read_with_every_common_codec() {
     let data = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../tests/data");
     for codec in ["snappy", "gzip", "lz4", "zstd", "none"] {
         let file = data.join(format!("design_pyarrow_{codec}.parquet"));
-        let plan = Plan::new(model(Bar), &request(&file, &[]))
-            .unwrap_or_else(|e| panic!("{codec}: {e}"));
+        let plan =
+            Plan::new(model(Bar), &request(&file, &[])).unwrap_or_else(|e| panic!("{codec}: {e}"));
         assert_eq!(plan.spec_hash, expected.spec_hash, "{codec}");
     }
 }

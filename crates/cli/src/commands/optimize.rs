@@ -16,6 +16,7 @@ use hevis_sweep::optimize::{
     run, OptimizeDestination, OptimizeOptions, OptimizePlan, OptimizeRequest, Selection,
 };
 use std::path::PathBuf;
+use std::sync::atomic::AtomicBool;
 
 /// The `optimize` subcommand with one sub-subcommand per model.
 pub fn command() -> Command {
@@ -104,10 +105,12 @@ fn number<T: Copy + Send + Sync + 'static>(m: &ArgMatches, id: &str) -> Result<T
         .ok_or_else(|| UsageError(format!("--{id} has no value")))
 }
 
-/// Runs `hevis optimize NAME` with its matches.
+/// Runs `hevis optimize NAME` with its matches; setting `stop` ends the run between
+/// generations (the checkpoint, if one is asked for, written first).
 pub fn run_command(
     name: &str,
     m: &ArgMatches,
+    stop: Option<&AtomicBool>,
     err: &mut (dyn std::io::Write + Send),
 ) -> Result<()> {
     let model = models::find(name).ok_or_else(|| UsageError(format!("unknown model '{name}'")))?;
@@ -152,6 +155,6 @@ pub fn run_command(
         resume: m.get_one::<PathBuf>("resume").cloned(),
         quiet: m.get_flag("quiet"),
     };
-    run(&plan, &options, err)?;
+    run(&plan, &options, stop, err)?;
     Ok(())
 }

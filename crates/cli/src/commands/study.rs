@@ -9,7 +9,7 @@ use clap::{Arg, ArgAction, ArgMatches, Command};
 use hevis_model::Model;
 use hevis_sensitivity::StudyError;
 use hevis_sweep::sink::series::SeriesTarget;
-use hevis_sweep::Request;
+use hevis_sweep::{Request, SweepError};
 use std::path::{Path, PathBuf};
 
 /// A study's command with one subcommand per model, each with the model's flags and `extra`.
@@ -86,6 +86,15 @@ pub fn sidecar(path: &Path, name: &str) -> PathBuf {
 
 /// A study's error as the CLI reports it (usage errors exit 2).
 pub fn report(e: StudyError) -> anyhow::Error {
+    if let StudyError::Sweep(SweepError::Interrupted { done }) = e {
+        // Kept a SweepError, for the binary's exit status 128 + signal.
+        return SweepError::Interrupted {
+            done: format!(
+                "the study was stopped before it was complete ({done}); nothing written: rerun it"
+            ),
+        }
+        .into();
+    }
     if e.is_usage() {
         UsageError(e.to_string()).into()
     } else {

@@ -21,6 +21,7 @@ use hevis_sweep::sink::series::{Field, SeriesTarget};
 use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::PathBuf;
+use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 /// The columns of the statistics table.
@@ -67,8 +68,14 @@ fn model_command(model: &dyn Model) -> Command {
     )
 }
 
-/// Runs `hevis tolerance NAME` with its matches.
-pub fn run_command(name: &str, m: &ArgMatches, err: &mut dyn Write) -> Result<()> {
+/// Runs `hevis tolerance NAME` with its matches; setting `cancel` stops the study at the next
+/// block of its evaluations, nothing written.
+pub fn run_command(
+    name: &str,
+    m: &ArgMatches,
+    cancel: Option<&AtomicBool>,
+    err: &mut dyn Write,
+) -> Result<()> {
     let (model, request) = study::request(name, m)?;
     let many = |id: &str| -> Vec<String> {
         m.get_many::<String>(id)
@@ -106,6 +113,7 @@ pub fn run_command(name: &str, m: &ArgMatches, err: &mut dyn Write) -> Result<()
         threads: m.get_one::<usize>("threads").copied(),
         progress: !quiet && std::io::IsTerminal::is_terminal(&std::io::stderr()),
         samples_out: samples_out.map(|p| (p.as_path(), None)),
+        cancel,
     };
     let start = Instant::now();
     let result = tolerance(model, &req, &how).map_err(report)?;

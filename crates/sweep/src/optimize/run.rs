@@ -14,7 +14,6 @@ use super::checkpoint;
 use super::plan::{OptimizePlan, Selection};
 use super::problem::ModelProblem;
 use crate::error::{Result, SweepError};
-use crate::sink::columns::interrupted;
 use crate::sink::csv::{CsvEncoder, CsvWriter};
 use crate::sink::mcap::{McapEncoder, McapWriter, NANOS_PER_INDEX};
 use crate::sink::parquet::{write_fields, ColumnKind, ParquetEncoder, ParquetWriter};
@@ -22,7 +21,8 @@ use crate::sink::series::{mcap_to_stdout, parquet_to_stdout, Field, Table};
 use crate::sink::{AtomicFile, Block, BlockWriter, Encoder, ExtraColumn, Format};
 use hevis_model::{format_float, Status};
 use hevis_optimize::{
-    constrained_non_dominated_sort, crowding_distance, Nsga2, Nsga2Result, OptimizeError,
+    constrained_non_dominated_sort, crowding_distance, Nsga2, Nsga2Result, Nsga2State,
+    OptimizeError,
 };
 use rayon::prelude::*;
 use std::collections::{BTreeMap, HashSet};
@@ -115,7 +115,8 @@ pub struct Solved {
 
 /// Runs NSGA-II on `plan` (checkpointing and resuming as `options` say; their destination and
 /// format are not looked at) and re-evaluates the chosen designs. Setting `stop` ends the run
-/// between generations with [`crate::sink::columns::interrupted`].
+/// between generations with [`SweepError::Interrupted`], after writing the checkpoint if
+/// `options` asks for one, so that `--resume` continues from the last whole generation.
 pub fn solve(
     plan: &OptimizePlan,
     options: &OptimizeOptions,
@@ -156,7 +157,7 @@ pub fn solve(
         .map_err(optimize_error)?;
         while !nsga.is_done() {
             if stop.is_some_and(|s| s.load(Ordering::Relaxed)) {
-                return Err(interrupted());
+                return Err(stopped(plan, options, nsga.state())?);
             }
             nsga.step().map_err(optimize_error)?;
             if let Some(path) = &options.checkpoint {
@@ -201,10 +202,36 @@ pub fn solve(
     })
 }
 
-/// Runs `plan`; the summary goes to `err`.
+/// The error of a run stopped between generations, the checkpoint written first if asked for.
+fn stopped(
+    plan: &OptimizePlan,
+    options: &OptimizeOptions,
+    state: &Nsga2State,
+) -> Result<SweepError> {
+    let at = format!(
+        "stopped after generation {} of {}",
+        state.generation, plan.config.generations
+    );
+    Ok(SweepError::Interrupted {
+        done: match &options.checkpoint {
+            Some(path) => {
+                checkpoint::write(path, plan, state)?;
+                format!(
+                    "{at}; no designs written; the checkpoint {} holds the run: rerun with --resume {0}",
+                    path.display()
+                )
+            }
+            None => format!("{at}; nothing written (--checkpoint FILE keeps a run's progress)"),
+        },
+    })
+}
+
+/// Runs `plan`; the summary goes to `err`. Setting `stop` ends the run as [`solve`] says,
+/// nothing written but the checkpoint.
 pub fn run(
     plan: &OptimizePlan,
     options: &OptimizeOptions,
+    stop: Option<&AtomicBool>,
     err: &mut (dyn Write + Send),
 ) -> Result<OptimizeOutcome> {
     let format = match &options.destination {
@@ -222,7 +249,7 @@ pub fn run(
         threads,
         seconds,
         resumed_at,
-    } = solve(plan, options, None)?;
+    } = solve(plan, options, stop)?;
     match (&options.destination, format) {
         (OptimizeDestination::File(path), Format::Mcap) => {
             write_mcap(path, plan, &designs, &history, &outcome)?
