@@ -27,9 +27,36 @@ pub fn cel(kc: f64, p: f64, c: f64, s: f64) -> f64 {
 #[inline(never)]
 fn cel_general(kc: f64, p: f64, c: f64, s: f64) -> f64 {
     if kc > 0.0 && kc <= 1.0 && p != 0.0 && p.is_finite() && c.is_finite() && s.is_finite() {
-        return cel_core(kc, p, c, s);
+        let value = cel_core(kc, p, c, s);
+        if !value.is_finite() {
+            return cel_rescaled(kc, p, c, s);
+        }
+        return value;
     }
     cel_special(kc, p, c, s)
+}
+
+/// `cel` of finite arguments whose iteration overflowed: for `p > 0` the first step forms
+/// `c + s/p` and `s/sqrt(p)`, which overflow for a tiny `p` (libFuzzer's
+/// `cel(1, 4.9e-320, 3.2e-315, 2.9e288)` came out NaN; its value is `+inf`) even where the
+/// value, about `s/sqrt(p)`, is finite. `cel` is linear in `(c, s)`, so the iteration runs on
+/// `(c, s)` divided first by `max(|c|, |s|)`, then by as much again as keeps `s/p` below
+/// `1e300`, and the value is multiplied back: that product overflows, if at all, to the
+/// signed infinity the value tends to.
+#[cold]
+fn cel_rescaled(kc: f64, p: f64, c: f64, s: f64) -> f64 {
+    let first = c.abs().max(s.abs());
+    let (c, s) = (c / first, s / first);
+    // |s| <= 1 and 1/sqrt(|p|) <= 4.5e161 keep both factors finite.
+    let r = 1.0 / p.abs().sqrt();
+    let second = ((s.abs() * r) * (r * 1e-300)).max(1.0);
+    let value = cel_core(kc, p, c / second, s / second);
+    // The smaller factor first, so that the product overflows only where the value does.
+    if first < 1.0 {
+        value * first * second
+    } else {
+        value * second * first
+    }
 }
 
 /// The cases outside the iteration's home domain `0 < kc <= 1`, finite nonzero `p`.

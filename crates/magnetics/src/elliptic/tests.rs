@@ -88,6 +88,39 @@ fn special_cases() {
     assert_eq!(cel(f64::INFINITY, 1.0, 1.0, 1.0), 0.0);
 }
 
+/// A huge `c` or `s` over a tiny `sqrt(p)` overflowed inside the iteration and came out NaN
+/// (libFuzzer, `fuzz/corpus/kernels/overflow_nan`); the value is the signed infinity it tends
+/// to, or, where it is finite, the closed form at `kc = 1`:
+/// `cel(1, p, c, s) = (pi/2) (c + s/sqrt(p)) / (1 + sqrt(p))`.
+#[test]
+fn an_overflowing_iteration_gives_the_limit_not_nan() {
+    let found = cel(1.0, 4.9328e-320, 3.23280883e-315, 2.9235942034461465e288);
+    assert_eq!(found, f64::INFINITY);
+    assert_eq!(cel(0.5, 1e-300, 0.0, -1e200), f64::NEG_INFINITY);
+    assert_eq!(cel(1.0, 1e-300, 1.0, 1e200), f64::INFINITY);
+    let closed = |p: f64, c: f64, s: f64| PI / 2.0 * (c + s / p.sqrt()) / (1.0 + p.sqrt());
+    for (p, c, s) in [
+        (1e-300, 1.0, 1e100),
+        (1e-300, 1e300, 1e145),
+        (1e-20, 2.0, -1e290),
+    ] {
+        let value = cel(1.0, p, c, s);
+        assert!(
+            close(value, closed(p, c, s), 4e-15),
+            "cel(1, {p:e}, {c:e}, {s:e}) = {value:e}"
+        );
+    }
+    let mut out = [f64::NAN; 1];
+    cel_batch(
+        &[1.0],
+        &[4.9328e-320],
+        &[3.23280883e-315],
+        &[2.9235942034461465e288],
+        &mut out,
+    );
+    assert_eq!(out, [f64::INFINITY]);
+}
+
 /// The fraction form against the plain Landen iteration at the corners of its domain,
 /// held to 4e-15 of the larger of the c and s parts.
 #[test]
