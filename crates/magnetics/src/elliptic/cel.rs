@@ -62,7 +62,9 @@ fn cel_rescaled(kc: f64, p: f64, c: f64, s: f64) -> f64 {
 /// The cases outside the iteration's home domain `0 < kc <= 1`, finite nonzero `p`.
 #[cold]
 fn cel_special(kc: f64, p: f64, c: f64, s: f64) -> f64 {
-    if kc.is_nan() || p.is_nan() || c.is_nan() || s.is_nan() {
+    // An infinite c or s has no limit defined for every p (libFuzzer found
+    // cel(0.5, 0, -inf, 4.8e-5) = +inf, the divergent s part's sign taken over c's).
+    if kc.is_nan() || p.is_nan() || c.is_nan() || s.is_nan() || c.is_infinite() || s.is_infinite() {
         return f64::NAN;
     }
     if kc.is_infinite() {
@@ -108,7 +110,10 @@ fn cel_special(kc: f64, p: f64, c: f64, s: f64) -> f64 {
         // The integrand vanishes except at φ = 0, where it is bounded: the integral tends to 0.
         return if p > 0.0 { 0.0 } else { -0.0 };
     }
-    // Infinite c or s: no finite or signed limit is defined for every p.
+    debug_assert!(
+        false,
+        "cel_special({kc}, {p}, {c}, {s}): every case is handled above"
+    );
     f64::NAN
 }
 

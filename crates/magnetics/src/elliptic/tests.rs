@@ -86,6 +86,19 @@ fn special_cases() {
     assert_eq!(out, [0.0, f64::INFINITY]);
     assert!(cel(f64::NAN, 1.0, 1.0, 1.0).is_nan());
     assert_eq!(cel(f64::INFINITY, 1.0, 1.0, 1.0), 0.0);
+    // An infinite c or s is NaN whatever p (libFuzzer found p = 0 giving +inf for c = -inf).
+    for (kc, p, c, s) in [
+        (0.5, 0.0, f64::NEG_INFINITY, 4.768371582031249e-5),
+        (0.5, 1.0, f64::INFINITY, 0.0),
+        (2.0, 0.0, 1.0, f64::INFINITY),
+        (0.0, 2.0, f64::INFINITY, 0.0),
+        (f64::INFINITY, 1.0, 0.0, f64::NEG_INFINITY),
+    ] {
+        assert!(cel(kc, p, c, s).is_nan(), "cel({kc}, {p}, {c}, {s})");
+        let mut out = [0.0; 1];
+        cel_batch(&[kc], &[p], &[c], &[s], &mut out);
+        assert!(out[0].is_nan(), "cel_batch({kc}, {p}, {c}, {s})");
+    }
 }
 
 /// A huge `c` or `s` over a tiny `sqrt(p)` overflowed inside the iteration and came out NaN
