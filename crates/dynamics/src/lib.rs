@@ -35,6 +35,7 @@ pub mod friction;
 pub mod hybrid_damper;
 pub mod isolator;
 pub mod linear;
+pub mod road;
 pub mod stack_force;
 pub mod table;
 
