@@ -6,6 +6,7 @@ use clap::{
     Arg, ArgMatches, Args, Command as ClapCommand, FromArgMatches, Parser, Subcommand, ValueEnum,
 };
 use hevis_dynamics::hybrid_damper::default_seal_friction;
+use hevis_dynamics::road::table::RoadInputs;
 use hevis_dynamics::table::IsolatorInputs;
 use hevis_hydraulics::HarmonicOptions;
 use hevis_magnetics::fem::MeshOptions;
@@ -77,6 +78,10 @@ pub enum SimulateCommand {
     /// The active isolator (eqs 1.2-1.4, section 5.4): every flag of `hevis sweep isolator`
     /// (constants); prints the settled result; -o writes the time series.
     Isolator(IsolatorArgs),
+    /// The hybrid quarter car on a random road (thesis sections 4.1-4.3) under semi-active load
+    /// control: every flag of `hevis sweep road` (constants), or a measured --road-file;
+    /// prints the run's row; -o writes the time series.
+    Road(RoadArgs),
 }
 
 /// The whole car, the four design variables of eq 4.18 included (defaults: the thesis's
@@ -611,6 +616,84 @@ impl Args for IsolatorArgs {
                     .allow_hyphen_values(true)
                     .value_parser(clap::value_parser!(f64))
                     .help("switch the controller on at T seconds, as in thesis figures 6.6a and 6.9a [default: 0]"),
+            )
+    }
+
+    fn augment_args_for_update(cmd: ClapCommand) -> ClapCommand {
+        Self::augment_args(cmd)
+    }
+}
+
+/// Arguments of `hevis simulate road`: every input of `hevis sweep road` as a constant (the
+/// flags come from the model's table), a measured road, and the series options.
+#[derive(Debug, Clone, Default)]
+pub struct RoadArgs {
+    /// The values given on the command line, by input name.
+    pub values: Vec<(&'static str, String)>,
+    /// A measured profile, CSV `distance_m,height_m` (replaces the synthesised road).
+    pub road_file: Option<PathBuf>,
+    /// Series output file.
+    pub output: Option<PathBuf>,
+    /// Series output format.
+    pub format: Option<String>,
+    /// Keep one integration step in `every`.
+    pub every: usize,
+}
+
+impl FromArgMatches for RoadArgs {
+    fn from_arg_matches(m: &ArgMatches) -> Result<Self, clap::Error> {
+        let values = RoadInputs::table()
+            .iter()
+            .filter_map(|i| m.get_one::<String>(i.name).map(|v| (i.name, v.clone())))
+            .collect();
+        Ok(Self {
+            values,
+            road_file: m.get_one::<PathBuf>("road_file").cloned(),
+            output: m.get_one::<PathBuf>("output").cloned(),
+            format: m.get_one::<String>("format").cloned(),
+            every: m.get_one::<usize>("every").copied().unwrap_or(10),
+        })
+    }
+
+    fn update_from_arg_matches(&mut self, m: &ArgMatches) -> Result<(), clap::Error> {
+        *self = Self::from_arg_matches(m)?;
+        Ok(())
+    }
+}
+
+impl Args for RoadArgs {
+    fn augment_args(mut cmd: ClapCommand) -> ClapCommand {
+        for input in RoadInputs::table() {
+            cmd = cmd.arg(input_arg(input, "VALUE"));
+        }
+        cmd.next_help_heading("Road and output")
+            .arg(
+                Arg::new("road_file")
+                    .long("road-file")
+                    .value_name("CSV")
+                    .value_parser(clap::value_parser!(PathBuf))
+                    .help("a measured profile: CSV with a header and rows distance_m,height_m (distances increasing), resampled on --road-step-m; replaces the synthesised road"),
+            )
+            .arg(
+                Arg::new("output")
+                    .short('o')
+                    .long("output")
+                    .value_name("FILE")
+                    .value_parser(clap::value_parser!(PathBuf))
+                    .help("write the time series to FILE (.csv, .mcap or .parquet; - for CSV on stdout, the summary then on stderr)"),
+            )
+            .arg(
+                Arg::new("format")
+                    .long("format")
+                    .value_name("csv|mcap|parquet")
+                    .help("series format when the extension does not say"),
+            )
+            .arg(
+                Arg::new("every")
+                    .long("every")
+                    .value_name("N")
+                    .value_parser(clap::value_parser!(usize))
+                    .help("keep one integration step in N [default: 10]"),
             )
     }
 

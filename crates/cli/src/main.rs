@@ -107,6 +107,7 @@ fn run(command: &Command, out: &mut impl Write, err: &mut impl Write) -> anyhow:
         Command::Simulate(SimulateCommand::Isolator(a)) => {
             commands::simulate::isolator(a, out, err)
         }
+        Command::Simulate(SimulateCommand::Road(a)) => commands::simulate::road(a, out, err),
         Command::Fit(FitCommand::StackForce(a)) => commands::fit::stack_force(a, out, err),
         Command::Columns => {
             out.write_all(commands::columns::markdown().as_bytes())?;

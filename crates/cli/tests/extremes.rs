@@ -239,6 +239,11 @@ fn isolator_at_its_extremes() {
 }
 
 #[test]
+fn road_at_its_extremes() {
+    sweep_extremes("road");
+}
+
+#[test]
 fn codesign_at_its_extremes() {
     sweep_extremes("codesign");
 }
@@ -262,6 +267,7 @@ fn every_model_has_an_extremes_test() {
         "suspension",
         "suspension-bode",
         "isolator",
+        "road",
         "codesign",
         "ishigami",
         "g-function",

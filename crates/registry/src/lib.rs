@@ -16,6 +16,7 @@ pub fn all() -> Vec<Box<dyn Model>> {
         model(hevis_suspension::table::SuspensionStudy),
         model(hevis_suspension::table::BodeStudy),
         model(hevis_dynamics::table::IsolatorStudy),
+        model(hevis_dynamics::road::table::RoadStudy),
         model(hevis_codesign::CodesignStudy),
         model(hevis_sensitivity::test_functions::IshigamiStudy),
         model(hevis_sensitivity::test_functions::GFunctionStudy),

@@ -8,7 +8,7 @@
 //! `ride_comfort` and `road_holding` are `sweep suspension`'s definitions (eq 4.10 weighting,
 //! dynamic-to-static tyre load), as RMS over the record after `--settle-s`.
 //!
-//! Seeds: `--seed` drives the road's xoshiro256++ stream ([`super::profile`]); the same seed is
+//! Seeds: `--road-seed` (the sweep engine's own `--seed` draws random designs) drives the road's xoshiro256++ stream ([`super::profile`]); the same seed is
 //! the same road for every controller, damper and car, so points of a sweep are paired.
 
 use super::control::{
@@ -153,8 +153,8 @@ pub struct RoadInputs {
     /// integration steps per road segment
     #[input(default = "1", domain = Domain::closed(1.0, 1000.0).integers())]
     pub substeps: usize,
-    /// seed of the road profile (xoshiro256++)
-    #[input(default = "1", domain = Domain::closed(0.0, 9.007_199_254_740_992e15).integers())]
+    /// seed of the road profile (xoshiro256++); --road-seed, as the sweep's own --seed draws designs
+    #[input(name = "road_seed", default = "1", domain = Domain::closed(0.0, 9.007_199_254_740_992e15).integers())]
     pub seed: u64,
 }
 
