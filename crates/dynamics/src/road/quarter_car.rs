@@ -19,8 +19,10 @@
 //! # Integrator: implicit midpoint on the road's nodes
 //! The ground velocity is constant over each road segment (see [`super::profile`]), so every
 //! step ends on a node (`h = dx / (V n_sub)`). Each step solves
-//! `u1 = u0 + h f((u0 + u1) / 2)` by Newton's method (finite-difference Jacobian, refreshed when
-//! the iteration slows). The implicit midpoint rule is A-stable, which the stiff parts need (the
+//! `u1 = u0 + h f((u0 + u1) / 2)` by Newton's method from `u1 = u0` (finite-difference Jacobian,
+//! kept across steps and refreshed when the iteration contracts by less than 0.3; converged when
+//! the estimated error left is below 1e-12 of each state's scale); a step whose iteration fails
+//! (a twin-tube valve's kink can make it cycle) is halved, up to [`MAX_HALVINGS`] times. The implicit midpoint rule is A-stable, which the stiff parts need (the
 //! electrical pole `(R_c + R_max) / L_c` near an open circuit, the twin-tube chambers at
 //! 1e5-1e6 1/s), and it conserves quadratic invariants exactly: with the stored energy
 //! `E = m_s v_s^2/2 + m_u v_u^2/2 + k_s (x_s - x_u)^2/2 + k_t (x_u - y)^2/2 + L_c I^2/2`,
@@ -259,16 +261,22 @@ impl Newton {
 
     /// Solves `u1 = u0 + h f((u0 + u1) / 2)`; `None` if the iteration does not converge.
     fn solve(&mut self, sys: &System, u0: &Vector, h: f64, vy: f64, r_cmd: f64) -> Option<Vector> {
-        let mut u1 = u0 + sys.rates(u0, vy, r_cmd) * h;
+        // The stiff pressure modes make an explicit predictor overshoot: start from u0.
+        let mut u1 = *u0;
         let mut last = f64::INFINITY;
-        for it in 0..16 {
+        let mut damped = false;
+        for _ in 0..12 {
             let mid = (u0 + u1) * 0.5;
             let f = sys.rates(&mid, vy, r_cmd);
             let g = u1 - u0 - f * h;
-            if !self.fresh || it >= 3 {
+            if !self.fresh {
                 self.refresh(sys, &mid, &f, vy, r_cmd);
             }
-            let delta = (Matrix::identity() - self.jac * (0.5 * h)).lu().solve(&g)?;
+            let mut delta = (Matrix::identity() - self.jac * (0.5 * h)).lu().solve(&g)?;
+            if damped {
+                // Across a valve's kink the full step can cycle: halve it.
+                delta *= 0.5;
+            }
             u1 -= delta;
             let norm = (0..N)
                 .filter(|&j| self.active[j])
@@ -277,12 +285,21 @@ impl Newton {
             if !norm.is_finite() {
                 return None;
             }
-            if norm < 1e-13 || (norm < 1e-10 && norm >= last) {
+            // Converged when the update, or the error left by a contracting iteration
+            // (rate / (1 - rate) times the update), is below 1e-12 of the state's scale; or
+            // stalled at roundoff below 1e-10.
+            // The first update has no rate yet (taken as 1: no credit).
+            let rate = if last.is_finite() { norm / last } else { 1.0 };
+            if norm < 1e-12
+                || (rate < 0.9 && norm * rate / (1.0 - rate) < 1e-12)
+                || (norm < 1e-10 && rate >= 1.0 && last.is_finite())
+            {
                 return Some(u1);
             }
-            if norm > 0.5 * last {
+            if rate > 0.3 {
                 self.fresh = false;
             }
+            damped = rate > 0.9;
             last = norm;
         }
         self.fresh = false;
