@@ -238,6 +238,8 @@ pub const MAX_HALVINGS: usize = 12;
 struct Newton {
     jac: Matrix,
     fresh: bool,
+    /// The held load the Jacobian was taken at (its current row depends on it).
+    load: f64,
     active: [bool; N],
     scale: Vector,
 }
@@ -261,6 +263,10 @@ impl Newton {
 
     /// Solves `u1 = u0 + h f((u0 + u1) / 2)`; `None` if the iteration does not converge.
     fn solve(&mut self, sys: &System, u0: &Vector, h: f64, vy: f64, r_cmd: f64) -> Option<Vector> {
+        if r_cmd != self.load {
+            self.fresh = false;
+            self.load = r_cmd;
+        }
         // The stiff pressure modes make an explicit predictor overshoot: start from u0.
         let mut u1 = *u0;
         let mut last = f64::INFINITY;
@@ -449,6 +455,7 @@ pub fn simulate(
     let mut newton = Newton {
         jac: Matrix::zeros(),
         fresh: false,
+        load: f64::NAN,
         active,
         scale,
     };
