@@ -40,6 +40,11 @@ CASES = [
         ["--freq-hz", "list:5,8", "--settle-s", "1", "--duration-s", "2"],
     ),
     (
+        "road",
+        dict(controller="skyhook", road_seed=[1, 2], duration_s=1),
+        ["--controller", "skyhook", "--road-seed", "list:1,2", "--duration-s", "1"],
+    ),
+    (
         "codesign",
         dict(tau_mm=[20.0, 30.0], ks=[15000.0, 25000.0], connection="star"),
         ["--tau-mm", "list:20,30", "--ks", "list:15000,25000", "--connection", "star"],
