@@ -97,7 +97,7 @@ impl LoadLimits {
     #[inline]
     pub fn for_damping(&self, c: f64) -> f64 {
         let k2 = self.machine_constant * self.machine_constant;
-        if !(c > 0.0) || k2 == 0.0 {
+        if c.is_nan() || c <= 0.0 || k2 == 0.0 {
             return self.max;
         }
         self.clip(k2 / c - self.coil_resistance)

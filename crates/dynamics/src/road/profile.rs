@@ -126,7 +126,7 @@ impl Profile {
             });
         }
         for (k, w) in samples.windows(2).enumerate() {
-            if !(w[1].0 > w[0].0) || !w[1].0.is_finite() || !w[0].0.is_finite() {
+            if !w[0].0.is_finite() || !w[1].0.is_finite() || w[1].0 <= w[0].0 {
                 return Err(DynamicsError::Inconsistent(format!(
                     "road profile distances must increase strictly: row {} has {} m after {} m",
                     k + 2,
@@ -138,7 +138,7 @@ impl Profile {
         let x0 = samples[0].0;
         let span = samples[samples.len() - 1].0 - x0;
         let nodes = (span / step).floor() as usize + 1;
-        if nodes < 2 || nodes > MAX_PROFILE_NODES {
+        if !(2..=MAX_PROFILE_NODES).contains(&nodes) {
             return Err(DynamicsError::BadCount {
                 name: "resampled road nodes",
                 requirement: "between 2 and 2e8",

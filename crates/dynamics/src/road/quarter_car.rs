@@ -485,7 +485,7 @@ pub fn simulate(
                     "Newton's iteration did not converge at t = {t} s even on steps of h / 2^{MAX_HALVINGS} (try more --substeps)"
                 ))
             })?;
-        if twin.is_some() && (P0..P0 + 4).any(|k| !(u1[k] > 0.0)) {
+        if twin.is_some() && (P0..P0 + 4).any(|k| u1[k].is_nan() || u1[k] <= 0.0) {
             return Err(DynamicsError::Diverged(format!(
                 "a twin-tube chamber cavitated (pressure <= 0) at t = {t} s"
             )));
