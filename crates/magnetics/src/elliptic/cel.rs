@@ -80,6 +80,10 @@ fn cel_special(kc: f64, p: f64, c: f64, s: f64) -> f64 {
                 f64::INFINITY.copysign(s)
             };
         }
+        if p.is_infinite() {
+            // As for kc <= 1 below (libFuzzer found the map's 1/p = -0 giving inf / inf).
+            return if p > 0.0 { 0.0 } else { -0.0 };
+        }
         // Divide in two steps: kc p can overflow when the value itself does not.
         return cel(1.0 / kc, 1.0 / p, s, c) / kc / p;
     }

@@ -99,6 +99,20 @@ fn special_cases() {
         cel_batch(&[kc], &[p], &[c], &[s], &mut out);
         assert!(out[0].is_nan(), "cel_batch({kc}, {p}, {c}, {s})");
     }
+    // An infinite p: the integrand vanishes but at phi = 0, so the value is 0 for every kc
+    // (libFuzzer found kc > 1 with p = -inf NaN).
+    for (kc, p, c, s) in [
+        (
+            -4.1841788106371644e155,
+            f64::NEG_INFINITY,
+            -4.27e96,
+            -3.16e-31,
+        ),
+        (3.0, f64::INFINITY, 1.0, 2.0),
+        (0.5, f64::NEG_INFINITY, 1.0, 2.0),
+    ] {
+        assert_eq!(cel(kc, p, c, s), 0.0, "cel({kc}, {p}, {c}, {s})");
+    }
 }
 
 /// A huge `c` or `s` over a tiny `sqrt(p)` overflowed inside the iteration and came out NaN
