@@ -40,6 +40,8 @@ pub enum Command {
     Field(FieldArgs),
     /// Axial force between two coaxial bodies.
     Force(ForceArgs),
+    /// Self and mutual inductance of coaxial coils, with their coupling coefficients.
+    Inductance(InductanceArgs),
     /// Merge sweep shards (with their manifests) into the table an unsharded run writes.
     Merge(MergeArgs),
     /// Draw a table hevis wrote (CSV, Parquet or MCAP) as a line plot, heat map, scatter or front, to SVG or PNG.
@@ -517,6 +519,22 @@ pub struct FieldArgs {
     /// Finite-element options.
     #[command(flatten)]
     pub fem: FemArgs,
+}
+
+/// Arguments of `hevis inductance`.
+#[derive(Debug, Args)]
+#[command(
+    allow_negative_numbers = true,
+    after_help = "Example:\n  hevis inductance --coil coil:ri_mm=20.4,ro_mm=24.27,h_mm=8.4667,turns=245 --coil coil:ri_mm=20.4,ro_mm=24.27,h_mm=8.4667,z_mm=8.4667,turns=245"
+)]
+pub struct InductanceArgs {
+    /// A coil spec, as for `hevis force` (`current_A` may be left out; it is ignored);
+    /// repeat for every coil (at least one).
+    #[arg(long, required = true)]
+    pub coil: Vec<String>,
+    /// Gauss-Legendre points per graded piece of the mutual inductances' radial integrals.
+    #[arg(long, default_value_t = hevis_magnetics::inductance::DEFAULT_ORDER)]
+    pub order: usize,
 }
 
 /// Arguments of `hevis force`.

@@ -90,6 +90,7 @@ fn run(command: &Command, out: &mut impl Write, err: &mut impl Write) -> anyhow:
         Command::Kernel(KernelCommand::Ellip(a)) => commands::kernel::ellip(a, out),
         Command::Field(a) => commands::field::run(a, out, err),
         Command::Force(a) => commands::force::run(a, out),
+        Command::Inductance(a) => commands::inductance::run(a, out),
         Command::Merge(a) => {
             hevis_sweep::merge::merge(&a.output, &a.shards)?;
             Ok(())

@@ -66,8 +66,29 @@ fn key_values<'s>(
     Ok(KeyValues { numbers, file })
 }
 
+/// Parses a coil spec for a command that ignores current (`current_A` may be left out, 0).
+pub fn parse_coil(flag: &str, spec: &str) -> Result<Coil, UsageError> {
+    let bad = |what: &str| UsageError(format!("{flag} '{spec}': {what}"));
+    if !spec.starts_with("coil:") {
+        return Err(bad("expected coil:key=value,..."));
+    }
+    match parse_body_inner(flag, spec, Some(0.0))? {
+        Body::Coil(c) => Ok(c),
+        Body::Magnet(_) => Err(bad("expected a coil")),
+    }
+}
+
 /// Parses a body spec (see the [module docs](self)); `flag` names the option it came from.
 pub fn parse_body(flag: &str, spec: &str) -> Result<Body, UsageError> {
+    parse_body_inner(flag, spec, None)
+}
+
+/// [`parse_body`] with a default for a coil's `current_A` (`None`: required).
+fn parse_body_inner(
+    flag: &str,
+    spec: &str,
+    default_current: Option<f64>,
+) -> Result<Body, UsageError> {
     let bad = |what: String| UsageError(format!("{flag} '{spec}': {what}"));
     let (kind, rest) = spec
         .split_once(':')
@@ -121,7 +142,10 @@ pub fn parse_body(flag: &str, spec: &str) -> Result<Body, UsageError> {
                 height: h * MM,
                 z_center: z * MM,
                 turns: positive("turns", need("turns")?)?,
-                current: need("current_A")?,
+                current: match default_current {
+                    Some(current) => get("current_A").unwrap_or(current),
+                    None => need("current_A")?,
+                },
             })
         }
     };

@@ -8,7 +8,9 @@
 //!   coil (Derby and Olbert 2010; thesis eqs 5.1-5.8);
 //! - [`force`]: the axial force between coaxial cylinders, rings and thick coils (Robertson et
 //!   al. 2011; thesis eqs 5.10-5.16 with the prefactor corrected), and the mutual and self
-//!   inductance of coaxial coils.
+//!   inductance of coaxial coils;
+//! - [`inductance`]: the mutual inductance of coaxial thick coils and inductance matrices with
+//!   their coupling coefficients.
 //!
 //! Kernels are pure functions of SI inputs (m, T, A) with no allocation; the geometry types that
 //! validate user input return [`GeometryError`].
@@ -21,6 +23,7 @@ pub mod error;
 pub mod fem;
 pub mod field;
 pub mod force;
+pub mod inductance;
 pub mod materials;
 pub mod moments;
 pub mod quadrature;

@@ -5,6 +5,7 @@ pub mod fem;
 pub mod field;
 pub mod fit;
 pub mod force;
+pub mod inductance;
 pub mod kernel;
 pub mod optimize;
 pub mod plot;
