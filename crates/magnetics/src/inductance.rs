@@ -29,7 +29,7 @@
 //! [`coil_self_inductance`].
 //!
 //! # Accuracy and domain
-//! Relative error below 1e-11 against Neumann's double integral evaluated in mpmath to 25 digits
+//! Relative error at most 6e-11 (the pair overlapping in r and z; 1e-14 for separated coils) against Neumann's double integral evaluated in mpmath to 25 digits
 //! (`scripts/reference_mutual_inductance.py`, `tests/data/mutual_inductance_reference.csv`) for
 //! touching, separated, radially nested, overlapping and distant pairs. Any two valid coils are
 //! accepted, overlapping or not (the mutual inductance of overlapping windings is finite); a
@@ -208,7 +208,7 @@ pub fn cholesky(m: &[f64], n: usize) -> Option<Vec<f64>> {
                 sum -= l[i * n + k] * l[j * n + k];
             }
             if i == j {
-                if !(sum > 0.0) {
+                if sum.is_nan() || sum <= 0.0 {
                     return None;
                 }
                 l[i * n + i] = sum.sqrt();

@@ -3,6 +3,7 @@
 //! documentation of [`super`] gives the layers, the scale factor and the known limits).
 
 use super::circuit::{self, CircuitGeometry, CircuitSolution, MagnetMaterial};
+use super::coupled;
 use super::dynamic::{self, DynamicOptions, Workspace};
 use super::electrical::InductanceModel;
 use super::error::DamperError;
@@ -156,6 +157,9 @@ pub enum Model {
     Lumped,
     /// The coil-by-coil time-domain model.
     Dynamic(DynamicOptions),
+    /// The small-stroke closed form with the full inductance matrix: the air-core coupling
+    /// between the coils ([`super::coupled`]).
+    Coupled,
 }
 
 fn positive(name: &'static str, value: f64) -> Result<f64, DamperError> {
@@ -424,6 +428,18 @@ pub fn evaluate_with(
             omega,
             excitation.amplitude,
         ),
+        Model::Coupled => {
+            let coupling = coupled::coil_coupling(&machine)?;
+            let matrix = coupled::inductance_matrix(&machine, &coupling);
+            coupled::small_stroke_at_mean(
+                &machine,
+                &matrix,
+                excitation.connection,
+                excitation.load_resistance,
+                omega,
+                excitation.amplitude,
+            )?
+        }
         Model::Dynamic(options) => dynamic::simulate(
             &machine,
             excitation.connection,

@@ -14,6 +14,8 @@
 //! - [`machine`]: the connections (standard, star, delta) as independent circuit channels and
 //!   the small-stroke closed form (the "lumped" model's force and power).
 //! - [`dynamic`]: the time-domain model of every channel under a sinusoidal stroke.
+//! - [`coupled`]: the full inductance matrix (air-core mutual inductance between coils) in the
+//!   circuit equations of every connection, small-stroke closed form.
 //!
 //! # Entry point
 //! [`TubularDamper`] holds every design parameter with the thesis prototype as its default
@@ -30,10 +32,11 @@
 //! # Known limits (see also docs/thesis-corrections.md)
 //! No leakage flux between poles (all magnet flux crosses the gap radially), end poles carry one
 //! magnet's flux at the interior operating point, no cogging force, no eddy currents in the tube,
-//! no mutual inductance between coils, a linear magnet. The armature position relative to the stator is not
+//! no mutual inductance between coils except in the [`coupled`] model (small stroke only), a linear magnet. The armature position relative to the stator is not
 //! given by the thesis: it is [`TubularDamper::armature_offset`] (0 = centred).
 
 pub mod circuit;
+pub mod coupled;
 pub mod damper;
 pub mod dynamic;
 pub mod electrical;
