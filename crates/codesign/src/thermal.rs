@@ -26,8 +26,9 @@
 use crate::circuit::SingleCircuit;
 use crate::error::CodesignError;
 
-/// The default convective coefficient `h` (W/(m^2 K)); see the module documentation.
-pub const DEFAULT_HEAT_TRANSFER: f64 = 25.0;
+/// The default convective coefficient `h` (W/(m^2 K)); see the module documentation. The
+/// magnetics crate's thermal network ([`hevis_magnetics::thermal`]) owns it.
+pub const DEFAULT_HEAT_TRANSFER: f64 = hevis_magnetics::thermal::DEFAULT_HEAT_TRANSFER;
 
 /// The default peak factor of the current density.
 pub const DEFAULT_PEAK_FACTOR: f64 = 3.0;

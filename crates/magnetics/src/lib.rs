@@ -28,6 +28,7 @@ pub mod materials;
 pub mod moments;
 pub mod quadrature;
 pub mod stack;
+pub mod thermal;
 pub mod tubular;
 pub mod winding;
 
