@@ -4,7 +4,10 @@
 //! declares columns that the current version no longer writes (`| drop=A,B`, documented in
 //! `docs/columns.md`): then the remaining columns must agree cell by cell, and the metadata
 //! that names the columns (command line, canonical spec, its hash, manifests) must be the old
-//! one with exactly those columns taken out. A line that declares `| superset` is a command
+//! one with exactly those columns taken out. A line may also declare `add=C,D` (after `drop=...`,
+//! separated by a space): columns a later version writes that the old one did not (they are
+//! taken out of the new output before the comparison, and the new spec hash must be the hash
+//! of the new spec). A line that declares `| superset` is a command
 //! whose output gained columns (`hevis optimize` now writes every column of its model): every
 //! old column must be there with the same cells (numbers compared as numbers, so `0` and `0.0`
 //! agree), and every old metadata entry but the command line and spec, which name the new
@@ -24,6 +27,7 @@ struct Entry {
     name: String,
     commands: Vec<Vec<String>>,
     dropped: Vec<String>,
+    added: Vec<String>,
     superset: bool,
 }
 
@@ -37,10 +41,14 @@ fn entries() -> Vec<Entry> {
                 Some((c, a)) => (c, a.trim()),
                 None => (rest, ""),
             };
-            let dropped = annotation
-                .strip_prefix("drop=")
-                .map(|list| list.split(',').map(|c| c.trim().to_string()).collect())
-                .unwrap_or_default();
+            let list = |prefix: &str| -> Vec<String> {
+                annotation
+                    .split_whitespace()
+                    .find_map(|part| part.strip_prefix(prefix))
+                    .map(|list| list.split(',').map(|c| c.trim().to_string()).collect())
+                    .unwrap_or_default()
+            };
+            let (dropped, added) = (list("drop="), list("add="));
             let commands = commands
                 .split(";;")
                 .map(|c| c.split_whitespace().map(String::from).collect())
@@ -49,6 +57,7 @@ fn entries() -> Vec<Entry> {
                 name: name.to_string(),
                 commands,
                 dropped,
+                added,
                 superset: annotation == "superset",
             }
         })
@@ -136,21 +145,28 @@ fn split_csv_line(line: &str) -> Vec<String> {
 }
 
 /// A CSV table whose new version lacks the `dropped` columns: every other cell must agree.
-fn compare_csv(file: &str, old: &str, new: &str, dropped: &[String]) {
+fn compare_csv(file: &str, old: &str, new: &str, dropped: &[String], added: &[String]) {
     let (mut old_lines, mut new_lines) = (old.lines(), new.lines());
     let old_header = split_csv_line(old_lines.next().expect("a header"));
     let new_header = split_csv_line(new_lines.next().expect("a header"));
     let kept: Vec<&String> = old_header.iter().filter(|c| !dropped.contains(c)).collect();
+    let new_kept: Vec<usize> = (0..new_header.len())
+        .filter(|&k| !added.contains(&new_header[k]))
+        .collect();
     assert_eq!(
         kept,
-        new_header.iter().collect::<Vec<_>>(),
-        "{file}: the new header is not the old one without {dropped:?}"
+        new_kept.iter().map(|&k| &new_header[k]).collect::<Vec<_>>(),
+        "{file}: the new header without {added:?} is not the old one without {dropped:?}"
     );
     for d in dropped {
         assert!(old_header.contains(d), "{file}: {d} was not a column");
     }
-    let columns: Vec<usize> = new_header
+    for a in added {
+        assert!(new_header.contains(a), "{file}: {a} is not a new column");
+    }
+    let columns: Vec<usize> = new_kept
         .iter()
+        .map(|&k| &new_header[k])
         .map(|c| {
             old_header
                 .iter()
@@ -165,7 +181,7 @@ fn compare_csv(file: &str, old: &str, new: &str, dropped: &[String]) {
         let expected: Vec<&String> = columns.iter().map(|&c| &o[c]).collect();
         assert_eq!(
             expected,
-            n.iter().collect::<Vec<_>>(),
+            new_kept.iter().map(|&k| &n[k]).collect::<Vec<_>>(),
             "{file}: row {r} differs on the common columns"
         );
     }
@@ -342,20 +358,24 @@ fn without_keys(
         .collect()
 }
 
-fn compare_mcap(file: &str, old: &[u8], new: &[u8], dropped: &[String]) {
+fn compare_mcap(file: &str, old: &[u8], new: &[u8], dropped: &[String], added: &[String]) {
     let (old, new) = (read_mcap(old), read_mcap(new));
     for (key, value) in &old.metadata {
         let expected = match key.as_str() {
             "spec" => spec_without(value, dropped),
             "command_line" => command_line_without(value, dropped),
-            "spec_hash" => sha256(spec_without(&old.metadata["spec"], dropped).as_bytes()),
+            "spec_hash" if added.is_empty() => {
+                sha256(spec_without(&old.metadata["spec"], dropped).as_bytes())
+            }
+            // With added inputs the new spec names them: its hash must be its own.
+            "spec_hash" => sha256(new.metadata["spec"].as_bytes()),
             _ => value.clone(),
         };
-        assert_eq!(
-            new.metadata.get(key),
-            Some(&expected),
-            "{file}: metadata {key}"
-        );
+        let got = match key.as_str() {
+            "spec" => new.metadata.get(key).map(|s| spec_without(s, added)),
+            _ => new.metadata.get(key).cloned(),
+        };
+        assert_eq!(got, Some(expected), "{file}: metadata {key}");
     }
     assert_eq!(
         old.metadata.len(),
@@ -365,14 +385,19 @@ fn compare_mcap(file: &str, old: &[u8], new: &[u8], dropped: &[String]) {
     assert_eq!(old.channels.len(), new.channels.len(), "{file}: channels");
     for (o, n) in old.channels.iter().zip(&new.channels) {
         assert_eq!((&o.0, &o.1), (&n.0, &n.1), "{file}: channel");
-        let schema = |text: &str| -> serde_json::Value {
+        let schema = |text: &str, gone: &[String]| -> serde_json::Value {
             let mut value: serde_json::Value = serde_json::from_str(text).expect("JSON schema");
             if let Some(serde_json::Value::Object(p)) = value.get_mut("properties") {
-                *p = without_keys(p, dropped);
+                *p = without_keys(p, gone);
             }
             value
         };
-        assert_eq!(schema(&o.2), schema(&n.2), "{file}: schema of {}", o.0);
+        assert_eq!(
+            schema(&o.2, dropped),
+            schema(&n.2, added),
+            "{file}: schema of {}",
+            o.0
+        );
     }
     assert_eq!(old.messages.len(), new.messages.len(), "{file}: messages");
     for (k, (o, n)) in old.messages.iter().zip(&new.messages).enumerate() {
@@ -383,7 +408,7 @@ fn compare_mcap(file: &str, old: &[u8], new: &[u8], dropped: &[String]) {
         );
         assert_eq!(
             without_keys(&o.2, dropped),
-            n.2,
+            without_keys(&n.2, added),
             "{file}: message {k} differs on the common columns"
         );
     }
@@ -394,6 +419,7 @@ fn compare_manifest(
     old: &[u8],
     new: &[u8],
     dropped: &[String],
+    added: &[String],
     outputs: &BTreeMap<String, Vec<u8>>,
 ) {
     let old: BTreeMap<String, serde_json::Value> = serde_json::from_slice(old).expect("JSON");
@@ -402,17 +428,23 @@ fn compare_manifest(
         .get(file.trim_end_matches(".manifest.json"))
         .expect("the manifest's data file");
     let old_spec = old["spec"].as_str().expect("a spec");
+    let new_spec = new["spec"].as_str().expect("a spec");
     for (key, value) in &old {
         let expected = match key.as_str() {
             "spec" => serde_json::Value::from(spec_without(old_spec, dropped)),
-            "spec_hash" => {
+            "spec_hash" if added.is_empty() => {
                 serde_json::Value::from(sha256(spec_without(old_spec, dropped).as_bytes()))
             }
+            "spec_hash" => serde_json::Value::from(sha256(new_spec.as_bytes())),
             "sha256" => serde_json::Value::from(sha256(data)),
             "bytes" => serde_json::Value::from(data.len() as u64),
             _ => value.clone(),
         };
-        assert_eq!(new.get(key), Some(&expected), "{file}: {key}");
+        let got = match key.as_str() {
+            "spec" => Some(serde_json::Value::from(spec_without(new_spec, added))),
+            _ => new.get(key).cloned(),
+        };
+        assert_eq!(got, Some(expected), "{file}: {key}");
     }
     assert_eq!(old.len(), new.len(), "{file}: keys");
 }
@@ -436,7 +468,7 @@ fn every_golden_command_reproduces_its_recorded_output() {
                 continue;
             }
             assert!(
-                !entry.dropped.is_empty() || entry.superset,
+                !entry.dropped.is_empty() || !entry.added.is_empty() || entry.superset,
                 "{file}: differs from its golden file and the entry declares no column change"
             );
             let text = |b: &[u8]| String::from_utf8(b.to_vec()).expect("UTF-8");
@@ -447,11 +479,11 @@ fn every_golden_command_reproduces_its_recorded_output() {
             } else if entry.superset {
                 compare_csv_superset(file, &text(old), &text(new));
             } else if file.ends_with(".mcap") {
-                compare_mcap(file, old, new, &entry.dropped);
+                compare_mcap(file, old, new, &entry.dropped, &entry.added);
             } else if file.ends_with(".manifest.json") {
-                compare_manifest(file, old, new, &entry.dropped, &outputs);
+                compare_manifest(file, old, new, &entry.dropped, &entry.added, &outputs);
             } else if file.ends_with(".csv") || file.ends_with(".stdout") {
-                compare_csv(file, &text(old), &text(new), &entry.dropped);
+                compare_csv(file, &text(old), &text(new), &entry.dropped, &entry.added);
             } else {
                 panic!("{file}: differs from its golden file");
             }

@@ -13,6 +13,7 @@ use crate::fem::FemSettings;
 use crate::force::DEFAULT_COIL_ORDER;
 use crate::materials::{AtanLaw, IronLaw};
 use crate::quadrature::MAX_ORDER;
+use crate::thermal;
 use crate::winding::MAX_FILL_FACTOR;
 use hevis_model::bounds::{
     CONDUCTIVITY_S_PER_M, CURRENT_A, DENSITY_KG_PER_M3, FLUX_DENSITY_T, FORCE_N, LENGTH_MM,
@@ -202,6 +203,57 @@ pub struct StackInputs {
     /// search the equilibrium gap by finite elements (fem; one field solution per step, about +5 s)
     #[input(default = "off", methods = "fem")]
     pub fem_equilibrium: bool,
+    /// ambient temperature of the thermal network (C)
+    #[input(unit = "C", name = "ambient_C", default = thermal::DEFAULT_AMBIENT_C, domain = Domain::closed(-273.0, TEMPERATURE_C))]
+    pub ambient: f64,
+    /// winding temperature limit for continuous_current_A (C; 155 = insulation class F)
+    #[input(unit = "C", name = "winding_limit_C", default = thermal::DEFAULT_LIMIT_C, domain = Domain::closed(-273.0, TEMPERATURE_C))]
+    pub winding_limit: f64,
+    /// convective coefficient h of the stack's outer cylinder, housing to ambient (W/(m2 K); 25: free convection ends, forced begins, Incropera table 1.1)
+    #[input(
+        unit = "W/(m2 K)",
+        name = "heat_transfer_W_per_m2_K",
+        default = thermal::DEFAULT_HEAT_TRANSFER,
+        domain = Domain::positive_up_to(HEAT_TRANSFER_W_PER_M2_K)
+    )]
+    pub heat_transfer: f64,
+    /// effective thermal conductivity of the winding across its layers, winding to housing (W/(m K); 0.8 is typical of an impregnated round-wire coil)
+    #[input(
+        unit = "W/(m K)",
+        name = "winding_conductivity_W_per_m_K",
+        default = thermal::DEFAULT_WINDING_CONDUCTIVITY,
+        domain = Domain::positive_up_to(HEAT_TRANSFER_W_PER_M2_K)
+    )]
+    pub winding_conductivity: f64,
+}
+
+/// Upper bound of a temperature flag (C).
+const TEMPERATURE_C: f64 = 10_000.0;
+/// Upper bound of a heat-transfer or conductivity flag.
+const HEAT_TRANSFER_W_PER_M2_K: f64 = 1e6;
+
+impl StackInputs {
+    /// One coil's thermal network (see [`crate::thermal`]): radial conduction across the
+    /// winding `d + b .. c` by `e`, then convection from the stack's outer cylinder `2 pi c e`.
+    pub fn thermal_network(&self) -> thermal::ThermalNetwork {
+        let (design, _) = self.design();
+        let g = &design.geometry;
+        thermal::ThermalNetwork {
+            winding_to_housing: thermal::winding_conduction_resistance(
+                g.magnet_outer_radius(),
+                g.outer_radius,
+                g.height,
+                self.winding_conductivity,
+            ),
+            housing_to_ambient: thermal::convective_resistance(
+                self.heat_transfer,
+                core::f64::consts::TAU * g.outer_radius * g.height,
+            ),
+            winding_capacity: 0.0,
+            housing_capacity: 0.0,
+            ambient: self.ambient,
+        }
+    }
 }
 
 impl StackInputs {
@@ -314,6 +366,21 @@ pub struct StackOutputs {
     /// iron mass of both stacks (f part, back iron, yoke; 0 for the analytic model)
     #[output(unit = "kg")]
     pub iron_mass: f64,
+    /// steady winding temperature at imax_A, resistance following it (empty: thermal runaway)
+    #[output(unit = "C", name = "coil_temperature_C")]
+    pub coil_temperature: Option<f64>,
+    /// resistance of one coil at coil_temperature_C (+0.393 %/K from 20 C)
+    #[output(unit = "ohm")]
+    pub coil_resistance_hot: Option<f64>,
+    /// F(+imax) - F(-imax) in that steady state, the magnets' remanence at the housing temperature (-0.12 %/K)
+    #[output(unit = "N")]
+    pub force_variation_hot: Option<f64>,
+    /// current whose steady winding temperature is winding_limit_C
+    #[output(unit = "A")]
+    pub continuous_current: f64,
+    /// F(+I_c) - F(-I_c) at continuous_current_A, the magnets' remanence at the housing temperature (-0.12 %/K)
+    #[output(unit = "N")]
+    pub force_variation_continuous: f64,
     /// mesh-refinement estimate of force_N's error (fem)
     #[output(unit = "N", methods = "fem")]
     pub force_err: Option<f64>,
@@ -405,6 +472,20 @@ impl Study for StackStudy {
         out.mass = p.mass;
         out.force_variation_per_kg = p.force_variation_per_kg;
         out.iron_mass = p.iron_mass;
+        let network = x.thermal_network();
+        let hot = network.steady(x.imax, p.coil_resistance);
+        out.coil_temperature = hot.map(|s| s.winding);
+        out.coil_resistance_hot = hot.map(|s| s.resistance);
+        // F(+I) - F(-I) = 2 k1 I, and k1 (magnet-coil) scales with the remanence.
+        out.force_variation_hot =
+            hot.map(|s| 2.0 * p.k1 * thermal::remanence_factor(s.housing) * x.imax);
+        let continuous = network.continuous_current(p.coil_resistance, x.winding_limit);
+        out.continuous_current = continuous;
+        let housing = network
+            .steady(continuous, p.coil_resistance)
+            .map_or(x.winding_limit, |s| s.housing);
+        out.force_variation_continuous =
+            2.0 * p.k1 * thermal::remanence_factor(housing) * continuous;
         if let Some(fem) = p.fem {
             out.force_err = Some(fem.force_error);
             out.force0_err = Some(fem.f0_error);
@@ -529,7 +610,7 @@ mod tests {
                 "current_A"
             ]
         );
-        assert_eq!(StackInputs::LEN, 30);
-        assert_eq!(StackOutputs::TABLE.len(), 24);
+        assert_eq!(StackInputs::LEN, 34);
+        assert_eq!(StackOutputs::TABLE.len(), 29);
     }
 }

@@ -35,6 +35,8 @@ pub enum DamperMethod {
     Lumped,
     /// The coil-by-coil time-domain model.
     Dynamic(DynamicOptions),
+    /// The small-stroke closed form with the full inductance matrix ([`super::coupled`]).
+    Coupled,
     /// The field by finite elements.
     Fem {
         /// Tube overhang, mesh, solver and error estimate.
@@ -182,6 +184,7 @@ impl DamperStudy {
         let model = match method {
             DamperMethod::Lumped => Model::Lumped,
             DamperMethod::Dynamic(options) => Model::Dynamic(*options),
+            DamperMethod::Coupled => Model::Coupled,
             DamperMethod::Fem {
                 options,
                 positions,

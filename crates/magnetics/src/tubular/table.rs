@@ -40,6 +40,9 @@ pub enum DamperMethodName {
     Lumped,
     /// The coil-by-coil time-domain model.
     Dynamic,
+    /// The small-stroke closed form with the full inductance matrix (air-core mutual coupling
+    /// between the coils).
+    Coupled,
     /// The field by finite elements.
     #[choice(describe = "finite-element")]
     Fem,
@@ -150,7 +153,7 @@ pub struct DamperInputs {
     /// coil connection: standard (each coil on its own load), star or delta (thesis figure 3.7)
     #[input(default = Excitation::default().connection)]
     pub connection: Connection,
-    /// lumped (circuit and small-stroke closed form, no time stepping), dynamic (coil-by-coil time domain) or fem (finite-element force constants in the small-stroke closed form, about 1 s a point)
+    /// lumped (circuit and small-stroke closed form, no time stepping), dynamic (coil-by-coil time domain), coupled (lumped with the full inductance matrix: air-core mutual inductance between the coils, about 10 ms a point) or fem (finite-element force constants in the small-stroke closed form, about 1 s a point)
     #[input(default = "lumped")]
     pub model: DamperMethodName,
     /// shaft radius r_s (mm, at scale 1)
@@ -267,14 +270,14 @@ pub struct DamperInputs {
         unit = "mm",
         default = TubularDamper::default().return_depth,
         domain = Domain::non_negative_up_to(LENGTH_MM),
-        methods = "lumped,dynamic"
+        methods = "lumped,dynamic,coupled"
     )]
     pub return_depth: f64,
     /// air-gap fringing allowance c_f (0 = none; widens the gap flux length by c_f (r_c - r_w); trends only)
     #[input(
         default = TubularDamper::default().fringing,
         domain = Domain::non_negative_up_to(RATIO),
-        methods = "lumped,dynamic"
+        methods = "lumped,dynamic,coupled"
     )]
     pub fringing: f64,
     /// half-width of the smoothed gap-flux profile (mm, at scale 1; 0 = square profile; r_c - r_w = 5.22 is the gap)
@@ -282,7 +285,7 @@ pub struct DamperInputs {
         unit = "mm",
         default = prototype_smoothing(),
         domain = Domain::non_negative_up_to(LENGTH_MM),
-        methods = "lumped,dynamic"
+        methods = "lumped,dynamic,coupled"
     )]
     pub smoothing: f64,
     /// mean armature position relative to the stator centre (mm, at scale 1; not published, 0 = centred)
@@ -332,6 +335,7 @@ impl DamperInputs {
         let method = match self.model {
             DamperMethodName::Lumped => DamperMethod::Lumped,
             DamperMethodName::Dynamic => DamperMethod::Dynamic(dynamic),
+            DamperMethodName::Coupled => DamperMethod::Coupled,
             DamperMethodName::Fem => DamperMethod::Fem {
                 options: TubularFemOptions {
                     tube_overhang: self.tube_overhang,
@@ -401,13 +405,13 @@ impl DamperInputs {
 #[derive(Clone, Debug, PartialEq, Outputs)]
 pub struct DamperOutputs {
     /// magnet flux density B_m at the circuit's operating point
-    #[output(unit = "T", methods = "lumped,dynamic")]
+    #[output(unit = "T", methods = "lumped,dynamic,coupled")]
     pub bm: Option<f64>,
     /// magnet flux per pitch phi/tau (thesis figure 2.6's objective)
-    #[output(unit = "Wb/m", methods = "lumped,dynamic")]
+    #[output(unit = "Wb/m", methods = "lumped,dynamic,coupled")]
     pub flux_per_pitch: Option<f64>,
     /// eq 2.14's coil voltage constant, all turns excited (the thesis's figure of merit)
-    #[output(unit = "V s/m", methods = "lumped,dynamic")]
+    #[output(unit = "V s/m", methods = "lumped,dynamic,coupled")]
     pub kv: Option<f64>,
     /// turns of one coil
     pub turns: Option<f64>,
@@ -450,7 +454,7 @@ pub struct DamperOutputs {
     #[output(unit = "T")]
     pub pole_flux_density: Option<f64>,
     /// the thesis's machine damping: eq 2.41 times the magnet-pole pairs (overstates about threefold)
-    #[output(unit = "N s/m", methods = "lumped,dynamic")]
+    #[output(unit = "N s/m", methods = "lumped,dynamic,coupled")]
     pub damping_short_thesis: Option<f64>,
     /// detent force on the armature at zero current (fem)
     #[output(unit = "N", methods = "fem")]
@@ -520,6 +524,8 @@ impl Study for DamperStudy {
             DamperMethodName::Lumped => hevis_model::BLOCK_ROWS,
             // a dynamic point is about a millisecond
             DamperMethodName::Dynamic => 16,
+            // a coupled point computes its coils' mutual inductances, about 10 ms
+            DamperMethodName::Coupled => 4,
             DamperMethodName::Fem => 1,
         }
     }
