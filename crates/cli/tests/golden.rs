@@ -373,6 +373,10 @@ fn compare_mcap(file: &str, old: &[u8], new: &[u8], dropped: &[String], added: &
         };
         let got = match key.as_str() {
             "spec" => new.metadata.get(key).map(|s| spec_without(s, added)),
+            "command_line" => new
+                .metadata
+                .get(key)
+                .map(|s| command_line_without(s, added)),
             _ => new.metadata.get(key).cloned(),
         };
         assert_eq!(got, Some(expected), "{file}: metadata {key}");
@@ -496,9 +500,28 @@ fn the_comparison_sees_a_changed_cell() {
     // A check of the checker: a table with a column dropped passes, one with a changed cell in a
     // common column does not.
     let old = "a,b,c\n1,2,3\n4,5,6\n";
-    compare_csv("t", old, "a,c\n1,3\n4,6\n", &["b".to_string()]);
+    compare_csv("t", old, "a,c\n1,3\n4,6\n", &["b".to_string()], &[]);
     let changed = std::panic::catch_unwind(|| {
-        compare_csv("t", old, "a,c\n1,3\n4,7\n", &["b".to_string()]);
+        compare_csv("t", old, "a,c\n1,3\n4,7\n", &["b".to_string()], &[]);
+    });
+    assert!(changed.is_err());
+    // A column added by the new version is set aside, and the rest still compared.
+    let added = ["n".to_string()];
+    compare_csv(
+        "t",
+        old,
+        "a,n,c\n1,9,3\n4,9,6\n",
+        &["b".to_string()],
+        &added,
+    );
+    let changed = std::panic::catch_unwind(|| {
+        compare_csv(
+            "t",
+            old,
+            "a,n,c\n1,9,3\n4,9,7\n",
+            &["b".to_string()],
+            &added,
+        );
     });
     assert!(changed.is_err());
     assert_eq!(

@@ -46,7 +46,7 @@ fn a_current_sweep_follows_the_thermal_network() {
     let col = |name: &str| header.iter().position(|h| h == name).unwrap();
     let f = |row: &[String], name: &str| row[col(name)].parse::<f64>().unwrap();
     // The network's resistances from the geometry: c = 60 mm, d = 5 mm, b = 0.6 (c - d).
-    let (c, e) = (0.06, 0.025);
+    let (c, e): (f64, f64) = (0.06, 0.025);
     let ri = 0.06 / 12.0 + 0.6 * (0.06 - 0.06 / 12.0);
     let (a2, b2) = (ri * ri, c * c);
     let w = b2 - a2;

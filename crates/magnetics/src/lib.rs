@@ -10,7 +10,9 @@
 //!   al. 2011; thesis eqs 5.10-5.16 with the prefactor corrected), and the mutual and self
 //!   inductance of coaxial coils;
 //! - [`inductance`]: the mutual inductance of coaxial thick coils and inductance matrices with
-//!   their coupling coefficients.
+//!   their coupling coefficients;
+//! - [`thermal`]: a coil's lumped thermal network, the continuous current at a winding limit;
+//! - [`demag`]: the demagnetisation margin of a magnet under the arrangement's field.
 //!
 //! Kernels are pure functions of SI inputs (m, T, A) with no allocation; the geometry types that
 //! validate user input return [`GeometryError`].
@@ -18,6 +20,7 @@
 
 pub mod body;
 mod constants;
+pub mod demag;
 pub mod elliptic;
 pub mod error;
 pub mod fem;

@@ -8,6 +8,8 @@
 
 use super::pair::{StackGeometry, StackMaterials};
 use super::study::{EquilibriumSearch, StackDesign, StackMethod, StackStudy};
+use crate::body::Body;
+use crate::demag;
 use crate::fem::stack::StackIron;
 use crate::fem::FemSettings;
 use crate::force::DEFAULT_COIL_ORDER;
@@ -225,6 +227,25 @@ pub struct StackInputs {
         domain = Domain::positive_up_to(HEAT_TRANSFER_W_PER_M2_K)
     )]
     pub winding_conductivity: f64,
+    /// samples across and along the magnet (n x n Gauss nodes) for demag_margin_kA_per_m; 0 = not computed (n = 6 costs about 50 us a point)
+    #[input(default = "0", domain = Domain::closed(0.0, 64.0).integers())]
+    pub demag_samples: usize,
+    /// intrinsic coercivity H_cJ of the magnets at 20 C (kA/m; 955 = N42's minimum)
+    #[input(
+        unit = "kA/m",
+        name = "coercivity_kA_per_m",
+        default = demag::MagnetGrade::n42().coercivity / 1e3,
+        domain = Domain::positive_up_to(1e6)
+    )]
+    pub coercivity: f64,
+    /// temperature coefficient of H_cJ (%/K; N42 about -0.6)
+    #[input(
+        unit = "%/K",
+        name = "coercivity_coefficient_pct_per_K",
+        default = demag::MagnetGrade::n42().coercivity_coefficient * 100.0,
+        domain = Domain::closed(-10.0, 10.0)
+    )]
+    pub coercivity_coefficient: f64,
 }
 
 /// Upper bound of a temperature flag (C).
@@ -381,6 +402,9 @@ pub struct StackOutputs {
     /// F(+I_c) - F(-I_c) at continuous_current_A, the magnets' remanence at the housing temperature (-0.12 %/K)
     #[output(unit = "N")]
     pub force_variation_continuous: f64,
+    /// H_cJ at the housing temperature of continuous duty minus the largest reverse field in the bottom magnet (its own, the other magnet's, both coils' at -imax; sampled inside, --demag-samples); negative = irreversible loss; empty when not computed
+    #[output(unit = "kA/m", name = "demag_margin_kA_per_m")]
+    pub demag_margin: Option<f64>,
     /// mesh-refinement estimate of force_N's error (fem)
     #[output(unit = "N", methods = "fem")]
     pub force_err: Option<f64>,
@@ -486,6 +510,30 @@ impl Study for StackStudy {
             .map_or(x.winding_limit, |s| s.housing);
         out.force_variation_continuous =
             2.0 * p.k1 * thermal::remanence_factor(housing) * continuous;
+        if x.demag_samples > 0 {
+            let rule = crate::quadrature::shared_rule(x.coil_order);
+            match super::pair::StackPair::new(design.geometry, design.materials, rule) {
+                Ok(pair) => {
+                    let bodies = pair.bodies(x.gap, -x.imax);
+                    if let Body::Magnet(magnet) = bodies[0] {
+                        let grade = demag::MagnetGrade {
+                            coercivity: x.coercivity * 1e3,
+                            coercivity_coefficient: x.coercivity_coefficient / 100.0,
+                        };
+                        let margin = demag::demag_margin(
+                            &grade,
+                            housing,
+                            &magnet,
+                            &bodies,
+                            x.demag_samples,
+                            rule,
+                        );
+                        out.demag_margin = Some(margin / 1e3);
+                    }
+                }
+                Err(e) => return Status::Failed(e.to_string()),
+            }
+        }
         if let Some(fem) = p.fem {
             out.force_err = Some(fem.force_error);
             out.force0_err = Some(fem.f0_error);
@@ -610,7 +658,7 @@ mod tests {
                 "current_A"
             ]
         );
-        assert_eq!(StackInputs::LEN, 34);
-        assert_eq!(StackOutputs::TABLE.len(), 29);
+        assert_eq!(StackInputs::LEN, 37);
+        assert_eq!(StackOutputs::TABLE.len(), 30);
     }
 }

@@ -153,7 +153,7 @@ pub struct DamperInputs {
     /// coil connection: standard (each coil on its own load), star or delta (thesis figure 3.7)
     #[input(default = Excitation::default().connection)]
     pub connection: Connection,
-    /// lumped (circuit and small-stroke closed form, no time stepping), dynamic (coil-by-coil time domain), coupled (lumped with the full inductance matrix: air-core mutual inductance between the coils, about 10 ms a point) or fem (finite-element force constants in the small-stroke closed form, about 1 s a point)
+    /// lumped (circuit and small-stroke closed form, no time stepping), dynamic (coil-by-coil time domain) or fem (finite-element force constants in the small-stroke closed form, about 1 s a point)
     #[input(default = "lumped")]
     pub model: DamperMethodName,
     /// shaft radius r_s (mm, at scale 1)
