@@ -110,7 +110,7 @@ impl ThermalNetwork {
     pub fn steady(&self, current: f64, r20: f64) -> Option<SteadyState> {
         let g = current * current * r20 * self.total_resistance();
         let denom = 1.0 - g * COPPER_ALPHA;
-        if !(denom > 0.0) {
+        if denom.is_nan() || denom <= 0.0 {
             return None;
         }
         let winding = (self.ambient + g * (1.0 - REFERENCE_C * COPPER_ALPHA)) / denom;
@@ -128,7 +128,7 @@ impl ThermalNetwork {
     /// for a coil of resistance `r20` at 20 C (0 when the ambient is at or above the limit).
     pub fn continuous_current(&self, r20: f64, limit: f64) -> f64 {
         let rise = limit - self.ambient;
-        if !(rise > 0.0) {
+        if rise.is_nan() || rise <= 0.0 {
             return 0.0;
         }
         (rise / (copper_resistance(r20, limit) * self.total_resistance())).sqrt()

@@ -16,7 +16,8 @@
 //!   `L = 15 L_coil`, no load). The load power is the star's; the circulating current adds force
 //!   and copper loss (which is why delta damps more than star and depends less on the load).
 //!
-//! Mutual inductance between coils is neglected (each phase's inductance is the sum of its coils').
+//! Mutual inductance between coils is neglected here (each phase's inductance is the sum of its
+//! coils'); [`super::coupled`] solves the same connections with the full inductance matrix.
 //!
 //! # Small-stroke closed form
 //! For a stroke small against the coil and pole lengths, `d lambda_k / dx` is constant at the mean
