@@ -467,7 +467,7 @@ fn bad_input_names_the_flag_and_leaves_no_file() {
         ),
         (
             &["--model", "comsol"],
-            "expected one of lumped, dynamic, fem",
+            "expected one of lumped, dynamic, coupled, fem",
         ),
         (
             &["--iron", "atan", "--mu-iron", "1"],

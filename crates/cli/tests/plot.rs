@@ -189,6 +189,11 @@ fn same_cells(a: &hevis_plot::Column, b: &hevis_plot::Column) -> bool {
                     .all(|(p, q)| p == q || (p.is_nan() && q.is_nan()))
         }
         (Text(x), Text(y)) => x == y,
+        // The CSV reader reads a column of only empty cells as text (nothing to plot), where a
+        // typed file has numbers that are all null: the same cells.
+        (Text(t), Numeric(v)) | (Numeric(v), Text(t)) => {
+            t.len() == v.len() && t.iter().all(String::is_empty) && v.iter().all(|x| x.is_nan())
+        }
         _ => false,
     }
 }
