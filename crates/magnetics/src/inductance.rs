@@ -29,14 +29,16 @@
 //! [`coil_self_inductance`].
 //!
 //! # Accuracy and domain
-//! Relative error at most 6e-11 (the pair 0.3 m apart, 30 coil heights; below 1e-13 for the
-//! others) against Neumann's double integral evaluated in mpmath to 25 digits (`scripts/reference_mutual_inductance.py`, `tests/data/mutual_inductance_reference.csv`) for
+//! Relative error at most 6e-11 (the pair 0.3 m apart, 30 coil heights; below 1e-13 for the others)
+//! against Neumann's double integral evaluated in mpmath to 25 digits
+//! (`scripts/reference_mutual_inductance.py`, `tests/data/mutual_inductance_reference.csv`) for
 //! touching, separated, radially nested, overlapping and distant pairs. Any two valid coils are
-//! accepted, overlapping or not (the mutual inductance of overlapping windings is finite); a
-//! coil's turns must be positive. Far apart the four face terms cancel: the relative error grows
-//! about like `(d / h)²` to `(d / h)³` ulps at distance `d` (5.7e-11 at `d = 30 h`). The model is
-//! air-core: iron nearby raises both self and mutual inductance; [`coupling`] coefficients, which iron changes less,
-//! are what the damper model carries over to a self-inductance estimated otherwise.
+//! accepted, overlapping or not (the mutual inductance of overlapping windings is finite); a coil's
+//! turns must be positive. Far apart the four face terms cancel: the relative error grows about
+//! like `(d / h)²` to `(d / h)³` ulps at distance `d` (5.7e-11 at `d = 30 h`). The model is
+//! air-core: iron nearby raises both self and mutual inductance; [`coupling`] coefficients, which
+//! iron changes less, are what the damper model carries over to a self-inductance estimated
+//! otherwise.
 
 use crate::body::{Body, Coil};
 use crate::error::GeometryError;
