@@ -8,7 +8,11 @@
 //!   coil (Derby and Olbert 2010; thesis eqs 5.1-5.8);
 //! - [`force`]: the axial force between coaxial cylinders, rings and thick coils (Robertson et
 //!   al. 2011; thesis eqs 5.10-5.16 with the prefactor corrected), and the mutual and self
-//!   inductance of coaxial coils.
+//!   inductance of coaxial coils;
+//! - [`inductance`]: the mutual inductance of coaxial thick coils and inductance matrices with
+//!   their coupling coefficients;
+//! - [`thermal`]: a coil's lumped thermal network, the continuous current at a winding limit;
+//! - [`demag`]: the demagnetisation margin of a magnet under the arrangement's field.
 //!
 //! Kernels are pure functions of SI inputs (m, T, A) with no allocation; the geometry types that
 //! validate user input return [`GeometryError`].
@@ -16,15 +20,18 @@
 
 pub mod body;
 mod constants;
+pub mod demag;
 pub mod elliptic;
 pub mod error;
 pub mod fem;
 pub mod field;
 pub mod force;
+pub mod inductance;
 pub mod materials;
 pub mod moments;
 pub mod quadrature;
 pub mod stack;
+pub mod thermal;
 pub mod tubular;
 pub mod winding;
 
