@@ -1,9 +1,12 @@
 //! Kernel throughput, each hevis kernel beside its peer in one criterion group.
 //!
 //! Inputs are drawn once from a fixed-seed generator so every run and every peer sees the same
-//! values. Run with `cargo bench --bench kernels`.
+//! values. Run with `cargo bench --bench kernels`. The batch kernels and the scalar `cel` are
+//! measured on the process's SIMD path (`HEVIS_SIMD`, or the best this CPU has) and again on every
+//! path the CPU supports (`.../portable`, `.../avx2`, `.../avx512`), side by side with their peers.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use hevis::magnetics::simd::SimdPath;
 use hevis::magnetics::{elliptic, field, force};
 use std::hint::black_box;
 
@@ -63,6 +66,26 @@ fn bench_cel(crit: &mut Criterion) {
             out[N - 1]
         })
     });
+    for path in SimdPath::supported() {
+        group.bench_function(BenchmarkId::new("hevis::cel_batch", path.name()), |b| {
+            b.iter(|| {
+                elliptic::cel_batch_on(path, black_box(&kc), &p, &c, &s, &mut out)
+                    .expect("a supported path");
+                out[N - 1]
+            })
+        });
+        // Through `cel_on`, which checks the path on each call (about a nanosecond).
+        group.bench_function(BenchmarkId::new("hevis::cel", path.name()), |b| {
+            b.iter(|| {
+                let mut acc = 0.0;
+                for i in 0..N {
+                    acc += elliptic::cel_on(path, black_box(kc[i]), p[i], c[i], s[i])
+                        .unwrap_or(f64::NAN);
+                }
+                acc
+            })
+        });
+    }
     group.bench_function("ellip::cel", |b| {
         b.iter(|| {
             let mut acc = 0.0;
@@ -141,6 +164,25 @@ fn bench_field(crit: &mut Criterion) {
             br[N - 1] + bz[N - 1]
         })
     });
+    for path in SimdPath::supported() {
+        let id = BenchmarkId::new("hevis::cylinder_field_batch", path.name());
+        group.bench_function(id, |b| {
+            b.iter(|| {
+                field::cylinder_field_batch_on(
+                    path,
+                    0.01,
+                    0.02,
+                    1.3,
+                    black_box(&rs),
+                    &zs,
+                    &mut br,
+                    &mut bz,
+                )
+                .expect("a supported path");
+                br[N - 1] + bz[N - 1]
+            })
+        });
+    }
     group.bench_function("hevis::cylinder_field", |b| {
         b.iter(|| {
             let mut acc = 0.0;

@@ -8,7 +8,9 @@ polarization 1.3 T along z) and times, in one sitting on one machine:
     point-by-point cylinder_field over them, best of 3 each, and reports the largest difference
     to magpylib's values (relative to |B|).
 Prints the per-point times and their ratio. Usage (from the repository root):
-    python3 scripts/peer_magpylib_field.py
+    python3 scripts/peer_magpylib_field.py [--simd portable|avx2|avx512]
+--simd forces hevis's SIMD path (it sets HEVIS_SIMD for the Rust example, which prints the path
+it ran on); without it hevis takes the best path the CPU has.
 Needs numpy and magpylib (pip install magpylib); builds the example with cargo.
 """
 import os
@@ -16,9 +18,14 @@ import subprocess
 import sys
 import tempfile
 import time
+import argparse
 
 import magpylib as magpy
 import numpy as np
+
+parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+parser.add_argument("--simd", choices=["portable", "avx2", "avx512"], help="force hevis's SIMD path")
+args = parser.parse_args()
 
 N = 1_000_000
 rng = np.random.default_rng(20261212)
@@ -45,9 +52,10 @@ with tempfile.TemporaryDirectory() as tmp:
     out = subprocess.run(
         ["cargo", "run", "--release", "-q", "-p", "hevis-magnetics", "--example", "field_timing", "--", path],
         check=True, capture_output=True, text=True,
+        env=dict(os.environ, **({"HEVIS_SIMD": args.simd} if args.simd else {})),
     ).stdout
 print(out.strip())
-lines = out.strip().splitlines()
+lines = [line for line in out.strip().splitlines() if "ns per point" in line]
 point_ns = float(lines[0].split("ns per point")[0].split()[-1])
 batch_ns = float(lines[1].split("ns per point")[0].split()[-1])
 print(f"ratio magpylib / hevis per point: {mag_ns / batch_ns:.1f}x (batch), {mag_ns / point_ns:.1f}x (point by point)")

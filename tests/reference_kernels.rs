@@ -4,9 +4,10 @@
 //! value was computed. The measures are stated per test.
 
 use hevis::magnetics::elliptic::{
-    cel, cel_batch, ellip_e, ellip_e_kc, ellip_k, ellip_k_kc, ellip_pi, ellip_pi_kc,
+    cel, cel_batch_on, cel_on, ellip_e, ellip_e_kc, ellip_k, ellip_k_kc, ellip_pi, ellip_pi_kc,
 };
-use hevis::magnetics::field::cylinder_field;
+use hevis::magnetics::field::{cylinder_field, cylinder_field_batch_on};
+use hevis::magnetics::simd::SimdPath;
 
 /// The rows of `tests/data/NAME` as (numbers, region tag).
 fn table(name: &str) -> (Vec<String>, Vec<(Vec<f64>, String)>) {
@@ -44,7 +45,8 @@ fn error(got: f64, want: f64, scale: f64) -> f64 {
 }
 
 /// cel: error at most 2e-15 times the largest contribution to the value (`scale`, which is the
-/// value itself unless its c and s parts, or the two sides of a principal value, cancel).
+/// value itself unless its c and s parts, or the two sides of a principal value, cancel), scalar
+/// and batched, on every SIMD path this CPU supports.
 #[test]
 fn cel_matches_mpmath_to_2e15_of_the_largest_contribution() {
     let (header, rows) = table("elliptic_cel.csv");
@@ -66,6 +68,33 @@ fn cel_matches_mpmath_to_2e15_of_the_largest_contribution() {
         if e > worst.0 {
             worst = (e, region.clone());
         }
+    }
+    for path in SimdPath::supported() {
+        check_cel_path(path, &rows);
+    }
+    eprintln!(
+        "cel: {} points, worst error {:.2e} of the scale ({}); paths {:?}",
+        rows.len(),
+        worst.0,
+        worst.1,
+        SimdPath::supported()
+    );
+}
+
+/// The scalar and batched `cel` on `path` against the reference rows.
+fn check_cel_path(path: SimdPath, rows: &[(Vec<f64>, String)]) {
+    for (r, region) in rows {
+        let got = cel_on(path, r[0], r[1], r[2], r[3]).expect("a supported path");
+        let e = error(got, r[4], r[5]);
+        assert!(
+            e <= 2e-15,
+            "{region} ({path}): cel({}, {}, {}, {}) = {got:e}, mpmath {:e} (error {e:e})",
+            r[0],
+            r[1],
+            r[2],
+            r[3],
+            r[4]
+        );
     }
     // The batch in file order, then with the points of the fraction form's domain packed
     // together so that whole vector groups take it (in file order most groups mix in a point
@@ -90,12 +119,20 @@ fn cel_matches_mpmath_to_2e15_of_the_largest_contribution() {
     ] {
         let column = |j: usize| -> Vec<f64> { set.iter().map(|(r, _)| r[j]).collect() };
         let mut out = vec![0.0; set.len()];
-        cel_batch(&column(0), &column(1), &column(2), &column(3), &mut out);
+        cel_batch_on(
+            path,
+            &column(0),
+            &column(1),
+            &column(2),
+            &column(3),
+            &mut out,
+        )
+        .expect("a supported path");
         for ((r, region), got) in set.iter().map(|x| (&x.0, &x.1)).zip(&out) {
             let e = error(*got, r[4], r[5]);
             assert!(
                 e <= 2e-15,
-                "{region} ({order}): cel_batch({}, {}, {}, {}) = {got:e}, mpmath {:e}",
+                "{region} ({order}, {path}): cel_batch({}, {}, {}, {}) = {got:e}, mpmath {:e}",
                 r[0],
                 r[1],
                 r[2],
@@ -104,12 +141,6 @@ fn cel_matches_mpmath_to_2e15_of_the_largest_contribution() {
             );
         }
     }
-    eprintln!(
-        "cel: {} points, worst error {:.2e} of the scale ({})",
-        rows.len(),
-        worst.0,
-        worst.1
-    );
 }
 
 /// K, E and Pi in the parameter form and the complementary-modulus form: K and E to 2e-15
@@ -147,11 +178,25 @@ fn legendre_integrals_match_mpmath() {
                 "{region}: {name}(n={n}, kc={kc}) = {got:e}, mpmath {want:e}"
             );
         }
+        // Pi is cel(kc, 1 - n, 1, 1) (and E, for m > 0.9, cel(kc, 1, 1, kc²)): on every path.
+        for path in SimdPath::supported() {
+            let got = cel_on(path, kc, 1.0 - n, 1.0, 1.0).expect("a supported path");
+            let e = error(got, r[4], r[5]);
+            assert!(
+                e <= 2e-15,
+                "{region} ({path}): Pi(n={n}, kc={kc}) = {got:e}"
+            );
+            if kc.abs() < 0.316 && kc != 0.0 {
+                let got = cel_on(path, kc, 1.0, 1.0, kc * kc).expect("a supported path");
+                let e = error(got, r[3], r[3].abs());
+                assert!(e <= 2e-15, "{region} ({path}): E(kc={kc}) = {got:e}");
+            }
+        }
     }
 }
 
 /// The cylinder field: each component within 1e-13 of |B| of the same formula evaluated in
-/// mpmath at 60+ digits.
+/// mpmath at 60+ digits, point by point and batched on every SIMD path this CPU supports.
 #[test]
 fn cylinder_field_matches_mpmath_to_1e13() {
     let (header, rows) = table("field_cylinder.csv");
@@ -194,4 +239,43 @@ fn cylinder_field_matches_mpmath_to_1e13() {
         worst.0,
         worst.1
     );
+    // The batch on every path, the points of each cylinder together and repeated to fill whole
+    // vector groups (32 points on AVX-512, 8 on the chunk paths) as well as a remainder.
+    let mut geometries: Vec<[f64; 3]> = vec![];
+    for (r, _) in &rows {
+        if !geometries.contains(&[r[0], r[1], r[2]]) {
+            geometries.push([r[0], r[1], r[2]]);
+        }
+    }
+    for path in SimdPath::supported() {
+        for g in &geometries {
+            let set: Vec<&(Vec<f64>, String)> = rows
+                .iter()
+                .filter(|(r, _)| [r[0], r[1], r[2]] == *g)
+                .collect();
+            let repeat = |j: usize| -> Vec<f64> {
+                (0..3)
+                    .flat_map(|_| set.iter().map(move |(r, _)| r[j]))
+                    .collect()
+            };
+            let (rs, zs) = (repeat(3), repeat(4));
+            let (mut br, mut bz) = (vec![0.0; rs.len()], vec![0.0; rs.len()]);
+            cylinder_field_batch_on(path, g[0], g[1], g[2], &rs, &zs, &mut br, &mut bz)
+                .expect("a supported path");
+            for (i, (r, region)) in set.iter().cycle().take(rs.len()).enumerate() {
+                let magnitude = r[5].hypot(r[6]);
+                let e = ((br[i] - r[5]).abs().max((bz[i] - r[6]).abs())) / magnitude;
+                assert!(
+                    e <= 1e-13,
+                    "{region} ({path}): batch at r={:e}, z={:e}: ({:e}, {:e}) vs ({:e}, {:e})",
+                    r[3],
+                    r[4],
+                    br[i],
+                    bz[i],
+                    r[5],
+                    r[6]
+                );
+            }
+        }
+    }
 }

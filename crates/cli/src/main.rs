@@ -12,6 +12,12 @@ use std::process::ExitCode;
 
 fn main() -> ExitCode {
     let matches = commands::command().get_matches();
+    // A forced SIMD path that is not one, or that this CPU lacks, is a usage error here (the
+    // library alone would fall back to the best path with a warning).
+    if let Err(e) = hevis_magnetics::simd::path_from_env() {
+        eprintln!("error: {}: {e}", hevis_magnetics::simd::SIMD_ENV);
+        return ExitCode::from(2);
+    }
     let mut err = std::io::stderr();
     // The sweep writes stdout from its worker pool; the other commands hold the lock here.
     let mut signals = None;

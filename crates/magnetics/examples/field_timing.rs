@@ -1,6 +1,7 @@
 //! Times `cylinder_field` on points written by `scripts/peer_magpylib_field.py` (little-endian
 //! f64 quadruples r, z, B_r, B_z with magpylib's values) and reports the largest difference to
-//! magpylib relative to |B|. Usage: field_timing POINTS_FILE
+//! magpylib relative to |B|, on the process's SIMD path (`HEVIS_SIMD`, or the best this CPU has),
+//! which it prints first. Usage: field_timing POINTS_FILE
 use hevis_magnetics::field::{cylinder_field, cylinder_field_batch};
 use std::hint::black_box;
 use std::time::Instant;
@@ -9,6 +10,7 @@ fn main() {
     let path = std::env::args()
         .nth(1)
         .expect("usage: field_timing POINTS_FILE");
+    println!("SIMD path: {}", hevis_magnetics::simd::simd_path());
     let bytes = std::fs::read(&path).expect("readable points file");
     let values: Vec<f64> = bytes
         .chunks_exact(8)

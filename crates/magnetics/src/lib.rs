@@ -8,7 +8,8 @@
 //!   coil (Derby and Olbert 2010; thesis eqs 5.1-5.8);
 //! - [`force`]: the axial force between coaxial cylinders, rings and thick coils (Robertson et
 //!   al. 2011; thesis eqs 5.10-5.16 with the prefactor corrected), and the mutual and self
-//!   inductance of coaxial coils.
+//!   inductance of coaxial coils;
+//! - [`simd`]: the run-time choice of SIMD path for the batch kernels (`HEVIS_SIMD`).
 //!
 //! Kernels are pure functions of SI inputs (m, T, A) with no allocation; the geometry types that
 //! validate user input return [`GeometryError`].
@@ -24,6 +25,7 @@ pub mod force;
 pub mod materials;
 pub mod moments;
 pub mod quadrature;
+pub mod simd;
 pub mod stack;
 pub mod tubular;
 pub mod winding;

@@ -1,12 +1,16 @@
-//! [`cel_batch`], `cel` over arrays: the run-time dispatch (AVX-512, AVX2, portable) and the
-//! portable chunk code, eight lanes at a time with no per-lane branch. A chunk wholly inside the
-//! fraction form's domain runs [`super::fraction`] across its lanes; any other chunk runs the plain
-//! iteration a fixed number of steps, set by its smallest `kc`, and recomputes its irregular
-//! lanes with the scalar [`cel`]. Values agree with [`cel`] to a few ulps.
+//! [`cel_batch`], `cel` over arrays: the run-time dispatch (AVX-512, AVX2, portable; see
+//! [`crate::simd`]) and the chunk code of the AVX2 and portable paths, eight lanes at a time
+//! with no per-lane branch. A chunk wholly inside the fraction form's domain runs
+//! [`super::fraction`] across its lanes; any other chunk runs the plain iteration a fixed number
+//! of steps, set by its smallest `kc`, and recomputes its irregular lanes with the scalar
+//! [`cel`]. Values agree with [`cel`] to a few ulps.
 
+#[cfg(doc)]
 use super::cel::cel;
+use super::cel::cel_generic;
 use super::fraction::{in_fraction_domain, Fraction, ScaledMeans, FRACTION_STEPS};
 use super::landen::{landen_steps, Lane};
+use crate::simd::{simd_path, SimdError, SimdPath};
 
 /// Lanes processed together by [`cel_batch`]: eight doubles fill one AVX-512 register.
 const BATCH_LANES: usize = 8;
@@ -16,55 +20,96 @@ const BATCH_LANES: usize = 8;
 /// The inputs are processed in chunks of eight lanes with no per-lane branch. A chunk whose
 /// lanes are all inside the fraction form's domain (see the [module documentation](super)) runs
 /// the scalar kernel's fraction form across its lanes; any other chunk runs the plain iteration
-/// a fixed number of times, set by its smallest `kc` (the slowest to converge). On CPUs with
-/// AVX-512 (detected at run time) four chunks run interleaved in 512-bit registers, with some
-/// square roots and every reciprocal from the hardware estimates refined by Newton's method on
-/// the FMA units (see `elliptic::avx512`); elsewhere the compiler vectorizes the same chunk
-/// code. Lanes outside the iteration's home domain (`kc = 0`, `p = 0`, non-finite inputs) are
-/// recomputed by the scalar [`cel`]. Values agree with [`cel`] to a few ulps.
+/// a fixed number of times, set by its smallest `kc` (the slowest to converge). On the process's
+/// SIMD path ([`simd_path`]): on AVX-512 four chunks run interleaved in 512-bit registers, with
+/// some square roots and every reciprocal from the hardware estimates refined by Newton's method
+/// on the FMA units (see `elliptic::avx512`); on AVX2 and on the portable path the compiler
+/// vectorizes the same chunk code (with and without FMA). Lanes outside the iteration's home
+/// domain (`kc = 0`, `p = 0`, non-finite inputs) are recomputed by the scalar [`cel`]. Values
+/// agree with [`cel`] to a few ulps.
 ///
 /// # Panics
 /// If the slices do not all have the same length.
 pub fn cel_batch(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out: &mut [f64]) {
+    // SAFETY: `simd_path` returns only paths this CPU supports.
+    unsafe { cel_batch_path(simd_path(), kc, p, c, s, out) }
+}
+
+/// [`cel_batch`] on the given SIMD path; an error if this CPU does not support it.
+///
+/// # Panics
+/// If the slices do not all have the same length.
+pub fn cel_batch_on(
+    path: SimdPath,
+    kc: &[f64],
+    p: &[f64],
+    c: &[f64],
+    s: &[f64],
+    out: &mut [f64],
+) -> Result<(), SimdError> {
+    let path = path.check()?;
+    // SAFETY: `check` confirmed that this CPU supports the path.
+    unsafe { cel_batch_path(path, kc, p, c, s, out) };
+    Ok(())
+}
+
+/// [`cel_batch`] on `path`.
+///
+/// # Safety
+/// The CPU must support `path`.
+unsafe fn cel_batch_path(
+    path: SimdPath,
+    kc: &[f64],
+    p: &[f64],
+    c: &[f64],
+    s: &[f64],
+    out: &mut [f64],
+) {
     let n = out.len();
     assert!(
         kc.len() == n && p.len() == n && c.len() == n && s.len() == n,
         "cel_batch: all slices must have the same length"
     );
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx512f") {
-            // SAFETY: the CPU supports AVX-512F, checked just above.
-            unsafe { cel_batch_avx512(kc, p, c, s, out) };
-            return;
-        }
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports AVX2, checked just above.
-            unsafe { cel_batch_avx2(kc, p, c, s, out) };
-            return;
-        }
+    match path {
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: the caller guarantees AVX-512F, AVX2 and FMA.
+        SimdPath::Avx512 => unsafe { cel_batch_avx512(kc, p, c, s, out) },
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: the caller guarantees AVX2 and FMA.
+        SimdPath::Avx2 => unsafe { cel_batch_avx2(kc, p, c, s, out) },
+        _ => cel_batch_generic::<false>(kc, p, c, s, out),
     }
-    cel_batch_generic(kc, p, c, s, out);
 }
 
+/// # Safety
+/// The CPU must support AVX-512F, AVX2 and FMA.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
+#[target_feature(enable = "avx512f,avx2,fma")]
 unsafe fn cel_batch_avx512(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out: &mut [f64]) {
     // SAFETY: this function is entered only on CPUs with AVX-512F.
     let done = unsafe { super::avx512::cel_chunks(kc, p, c, s, out) };
     for i in done..out.len() {
-        out[i] = cel(kc[i], p[i], c[i], s[i]);
+        out[i] = cel_generic::<true>(kc[i], p[i], c[i], s[i]);
     }
 }
 
+/// # Safety
+/// The CPU must support AVX2 and FMA.
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
+#[target_feature(enable = "avx2,fma")]
 unsafe fn cel_batch_avx2(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out: &mut [f64]) {
-    cel_batch_generic(kc, p, c, s, out);
+    cel_batch_generic::<true>(kc, p, c, s, out);
 }
 
+/// The chunk code of the AVX2 (`FMA = true`) and portable paths.
 #[inline(always)]
-pub(super) fn cel_batch_generic(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out: &mut [f64]) {
+pub(super) fn cel_batch_generic<const FMA: bool>(
+    kc: &[f64],
+    p: &[f64],
+    c: &[f64],
+    s: &[f64],
+    out: &mut [f64],
+) {
     let whole = out.len() / BATCH_LANES * BATCH_LANES;
     let (out_chunks, out_tail) = out.split_at_mut(whole);
     for (i, chunk) in out_chunks.chunks_exact_mut(BATCH_LANES).enumerate() {
@@ -82,14 +127,14 @@ pub(super) fn cel_batch_generic(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out
             .first_chunk_mut()
             .expect("chunks_exact_mut yields BATCH_LANES");
         if inside {
-            cel_fraction_chunk(k, q, a, b, chunk);
+            cel_fraction_chunk::<FMA>(k, q, a, b, chunk);
         } else {
-            cel_chunk(k, q, a, b, chunk);
+            cel_chunk::<FMA>(k, q, a, b, chunk);
         }
     }
     for (j, o) in out_tail.iter_mut().enumerate() {
         let i = whole + j;
-        *o = cel(kc[i], p[i], c[i], s[i]);
+        *o = cel_generic::<FMA>(kc[i], p[i], c[i], s[i]);
     }
 }
 
@@ -102,7 +147,7 @@ fn lanes(x: &[f64]) -> &[f64; BATCH_LANES] {
 /// out so that the compiler vectorizes it (the per-lane function, called in a loop, it does not).
 /// Every lane must be inside the fraction form's domain.
 #[inline(always)]
-fn cel_fraction_chunk(
+fn cel_fraction_chunk<const FMA: bool>(
     kc: &[f64; BATCH_LANES],
     p: &[f64; BATCH_LANES],
     c: &[f64; BATCH_LANES],
@@ -115,20 +160,20 @@ fn cel_fraction_chunk(
     let mut root = [0.0; BATCH_LANES];
     for i in 0..BATCH_LANES {
         let k = kc[i].abs();
-        let (state, r) = Fraction::start(k, p[i], c[i], s[i]);
+        let (state, r) = Fraction::start::<FMA>(k, p[i], c[i], s[i]);
         root[i] = r;
         lanes.set(i, state, ScaledMeans::new(k));
     }
     for _ in 0..FRACTION_STEPS {
         for i in 0..BATCH_LANES {
             let (mut state, mut means) = lanes.get(i);
-            state.step(means.advance());
+            state.step::<FMA>(means.advance::<FMA>());
             lanes.set(i, state, means);
         }
     }
     for i in 0..BATCH_LANES {
         let (state, means) = lanes.get(i);
-        out[i] = state.finish(root[i], means.em(), means.gap());
+        out[i] = state.finish::<FMA>(root[i], means.em(), means.gap::<FMA>());
     }
 }
 
@@ -173,7 +218,7 @@ impl FractionLanes {
 }
 
 #[inline(always)]
-fn cel_chunk(
+fn cel_chunk<const FMA: bool>(
     kc: &[f64; BATCH_LANES],
     p: &[f64; BATCH_LANES],
     c: &[f64; BATCH_LANES],
@@ -271,7 +316,7 @@ fn cel_chunk(
     }
     for i in 0..BATCH_LANES {
         if irregular[i] {
-            out[i] = cel(kc[i], p[i], c[i], s[i]);
+            out[i] = cel_generic::<FMA>(kc[i], p[i], c[i], s[i]);
         }
     }
 }

@@ -6,18 +6,61 @@
 
 use super::fraction::{cel_fraction, in_fraction_domain};
 use super::landen::cel_core;
+use crate::simd::{simd_path, SimdError, SimdPath};
 
 /// Bulirsch's generalized complete elliptic integral `cel(kc, p, c, s)` (thesis eq 5.9).
 ///
 /// See the [module documentation](super) for the domain, the principal value for `p < 0` and the
-/// divergent cases.
+/// divergent cases. Runs on the process's SIMD path ([`simd_path`]): with FMA on the AVX2 and
+/// AVX-512 paths, without on the portable one (the values agree to a few ulps).
 #[inline]
 pub fn cel(kc: f64, p: f64, c: f64, s: f64) -> f64 {
+    // SAFETY: `simd_path` returns only paths this CPU supports.
+    unsafe { cel_path(simd_path(), kc, p, c, s) }
+}
+
+/// [`cel`] on the given SIMD path; an error if this CPU does not support it.
+pub fn cel_on(path: SimdPath, kc: f64, p: f64, c: f64, s: f64) -> Result<f64, SimdError> {
+    let path = path.check()?;
+    // SAFETY: `check` confirmed that this CPU supports the path.
+    Ok(unsafe { cel_path(path, kc, p, c, s) })
+}
+
+/// [`cel`] on `path`.
+///
+/// # Safety
+/// The CPU must support `path`.
+#[inline(always)]
+pub(crate) unsafe fn cel_path(path: SimdPath, kc: f64, p: f64, c: f64, s: f64) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    if path != SimdPath::Portable {
+        // SAFETY: the AVX2 and AVX-512 paths both require AVX2 and FMA (`SimdPath::is_supported`),
+        // which the caller guarantees.
+        return unsafe { cel_fma(kc, p, c, s) };
+    }
+    let _ = path;
+    cel_generic::<false>(kc, p, c, s)
+}
+
+/// [`cel_generic`] with fused multiply-adds.
+///
+/// # Safety
+/// The CPU must support AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn cel_fma(kc: f64, p: f64, c: f64, s: f64) -> f64 {
+    cel_generic::<true>(kc, p, c, s)
+}
+
+/// [`cel`] with (`FMA = true`, inside a function with the `fma` feature) or without fused
+/// multiply-adds.
+#[inline(always)]
+pub(super) fn cel_generic<const FMA: bool>(kc: f64, p: f64, c: f64, s: f64) -> f64 {
     // The common case inline, every other one behind a call: the checks are integer range
     // tests on the bit patterns (non-negative doubles order like their bits), on the inputs
     // alone so that no branch waits for the value.
     if in_fraction_domain(kc.abs(), p, c, s) {
-        return cel_fraction(kc.abs(), p, c, s);
+        return cel_fraction::<FMA>(kc.abs(), p, c, s);
     }
     cel_general(kc.abs(), p, c, s)
 }

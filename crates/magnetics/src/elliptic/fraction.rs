@@ -42,12 +42,13 @@ pub(crate) const FRACTION_MIN_CS: f64 = 1e-200;
 /// could overflow.
 pub(crate) const FRACTION_MAX_CS: f64 = 1e30;
 
-/// `a b + c`, fused where the target has FMA (one rounding, one instruction) and plain
-/// elsewhere (a software `fma` call would cost more than it saves). Either way the kernels keep
-/// their accuracy bounds; a given build is deterministic.
+/// `a b + c`, fused on the SIMD paths with FMA (`FMA = true`: one rounding, one instruction,
+/// compiled inside a function with the `fma` target feature) and plain on the portable path (a
+/// software `fma` call would cost more than it saves). Either way the kernels keep their accuracy
+/// bounds; a given path is deterministic.
 #[inline(always)]
-pub(crate) fn fused(a: f64, b: f64, c: f64) -> f64 {
-    if cfg!(target_feature = "fma") {
+pub(crate) fn fused<const FMA: bool>(a: f64, b: f64, c: f64) -> f64 {
+    if FMA {
         a.mul_add(b, c)
     } else {
         a * b + c
@@ -75,13 +76,13 @@ pub(crate) fn fused(a: f64, b: f64, c: f64) -> f64 {
 /// the plain step; the bounds on `p` keep them inside the exponent range, where their degree grows
 /// to sixteen. About 1.3 times faster than the plain iteration on random inputs.
 #[inline(always)]
-pub(super) fn cel_fraction(kc: f64, p: f64, c: f64, s: f64) -> f64 {
-    let (mut state, root) = Fraction::start(kc, p, c, s);
+pub(super) fn cel_fraction<const FMA: bool>(kc: f64, p: f64, c: f64, s: f64) -> f64 {
+    let (mut state, root) = Fraction::start::<FMA>(kc, p, c, s);
     let mut means = ScaledMeans::new(kc);
     for _ in 0..FRACTION_STEPS {
-        state.step(means.advance());
+        state.step::<FMA>(means.advance::<FMA>());
     }
-    state.finish(root, means.em(), means.gap())
+    state.finish::<FMA>(root, means.em(), means.gap::<FMA>())
 }
 
 /// Landen steps of [`cel_fraction`] after the prelude's.
@@ -112,11 +113,11 @@ impl ScaledMeans {
 
     /// One step; returns the new `kk` for the lanes' step.
     #[inline(always)]
-    pub(super) fn advance(&mut self) -> f64 {
+    pub(super) fn advance<const FMA: bool>(&mut self) -> f64 {
         self.half_k = self.kk.sqrt();
         self.kk = self.half_k * self.twice_em;
         self.twice_em_before = self.twice_em;
-        self.twice_em = fused(4.0, self.half_k, self.twice_em);
+        self.twice_em = fused::<FMA>(4.0, self.half_k, self.twice_em);
         self.kk
     }
 
@@ -128,8 +129,8 @@ impl ScaledMeans {
 
     /// `g - k` of the last step, the means' remaining gap.
     #[inline(always)]
-    pub(super) fn gap(&self) -> f64 {
-        fused(0.5, self.twice_em_before, -2.0 * self.half_k)
+    pub(super) fn gap<const FMA: bool>(&self) -> f64 {
+        fused::<FMA>(0.5, self.twice_em_before, -2.0 * self.half_k)
     }
 }
 
@@ -147,37 +148,37 @@ impl Fraction {
     /// The state after the first step, in closed form (see [`cel_fraction`]), and
     /// `sqrt(X Y)`.
     #[inline(always)]
-    pub(super) fn start(kc: f64, p: f64, c: f64, s: f64) -> (Fraction, f64) {
+    pub(super) fn start<const FMA: bool>(kc: f64, p: f64, c: f64, s: f64) -> (Fraction, f64) {
         let f = kc * kc;
         let magnitude = p.abs();
         // 0 or 1 and ±1 rather than branches: the sign of p is data, and a mispredicted
         // branch costs more than these four fused operations.
         let negative = if p < 0.0 { 1.0 } else { 0.0 };
         let sign = 1.0f64.copysign(p);
-        let x = fused(negative, f, magnitude);
-        let y = fused(negative, magnitude, 1.0);
-        let alpha = fused(-negative, s, c);
-        let beta = fused(negative * c, f, sign * s);
+        let x = fused::<FMA>(negative, f, magnitude);
+        let y = fused::<FMA>(negative, magnitude, 1.0);
+        let alpha = fused::<FMA>(-negative, s, c);
+        let beta = fused::<FMA>(negative * c, f, sign * s);
         let root = (x * y).sqrt();
         let state = Fraction {
-            p: fused(kc, y, x),
+            p: fused::<FMA>(kc, y, x),
             q: root,
-            c: fused(alpha, x, beta * y),
-            s: (root + root) * fused(alpha, kc, beta),
+            c: fused::<FMA>(alpha, x, beta * y),
+            s: (root + root) * fused::<FMA>(alpha, kc, beta),
         };
         (state, root)
     }
 
     /// [`Lane::step`](super::landen::Lane) on the fractions.
     #[inline(always)]
-    pub(super) fn step(&mut self, kk: f64) {
+    pub(super) fn step<const FMA: bool>(&mut self, kk: f64) {
         let Fraction { p, q, c, s } = *self;
         let kq = kk * q;
-        let twice = fused(s, p, c * kq);
+        let twice = fused::<FMA>(s, p, c * kq);
         *self = Fraction {
-            p: fused(p, p, kq * q),
+            p: fused::<FMA>(p, p, kq * q),
             q: p * q,
-            c: fused(c, p, s * q),
+            c: fused::<FMA>(c, p, s * q),
             s: twice + twice,
         };
     }
@@ -186,7 +187,7 @@ impl Fraction {
     /// [`cel_fraction`]): one division `z = 1/(em root q b)` gives `1/b = em root q z` and
     /// `1/em = root q b z`.
     #[inline(always)]
-    pub(super) fn finish(&self, root: f64, em: f64, g_minus_k: f64) -> f64 {
+    pub(super) fn finish<const FMA: bool>(&self, root: f64, em: f64, g_minus_k: f64) -> f64 {
         let Fraction { p, q, c, s } = *self;
         let e = em * q;
         let b = e + p;
@@ -196,8 +197,8 @@ impl Fraction {
         let inv_em = (root * q) * (b * z);
         let t = g_minus_k * inv_em;
         let quarter_delta = 0.25 * (t * t);
-        let main = fused(c, em, s);
-        let tail = fused(c * em, e, s * (b + e)) * inv_b;
-        FRAC_PI_2 * (z * q) * fused(quarter_delta, tail, main)
+        let main = fused::<FMA>(c, em, s);
+        let tail = fused::<FMA>(c * em, e, s * (b + e)) * inv_b;
+        FRAC_PI_2 * (z * q) * fused::<FMA>(quarter_delta, tail, main)
     }
 }

@@ -54,7 +54,7 @@ fn gauss_mean(kc: f64) -> (f64, f64) {
     let mut weight = 1.0;
     loop {
         let c = 0.5 * (a - b);
-        sum = fused(weight, c * c, sum);
+        sum = fused::<false>(weight, c * c, sum);
         if a - b <= 1e-8 * a {
             return (0.5 * (a + b), sum);
         }

@@ -64,7 +64,8 @@
 //!   and batch paths;
 //! - `landen`: the plain iteration, scalar and across lanes (the field and force kernels' entry);
 //! - `legendre`: K, E, Pi and their `_kc` forms;
-//! - `batch`: [`cel_batch`]'s dispatch and portable chunks; `avx512`: its AVX-512 body (x86_64).
+//! - `batch`: [`cel_batch`]'s dispatch (see [`crate::simd`]) and the chunk code of its AVX2 and
+//!   portable paths; `avx512`: its AVX-512 body (x86_64).
 
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod avx512;
@@ -76,8 +77,8 @@ mod legendre;
 #[cfg(test)]
 mod tests;
 
-pub use batch::cel_batch;
-pub use cel::cel;
+pub use batch::{cel_batch, cel_batch_on};
+pub use cel::{cel, cel_on};
 pub use legendre::{ellip_e, ellip_e_kc, ellip_k, ellip_k_kc, ellip_pi, ellip_pi_kc};
 
 pub(crate) use landen::{

@@ -2,13 +2,14 @@
 //! between the mean and `cel`, closed forms and symmetries of `cel`, its special cases, the
 //! fraction form against the plain iteration, and every batch path against the scalar kernel.
 
-use super::batch::{cel_batch, cel_batch_generic};
-use super::cel::cel;
+use super::batch::{cel_batch, cel_batch_on};
+use super::cel::{cel, cel_on};
 use super::fraction::{
     cel_fraction, FRACTION_MAX_CS, FRACTION_MAX_P, FRACTION_MIN_CS, FRACTION_MIN_P,
 };
 use super::landen::{cel_core, THREE_STEP_MIN_KC};
 use super::legendre::{ellip_e, ellip_e_kc, ellip_k, ellip_k_kc, ellip_pi, E_AGM_MIN_KC};
+use crate::simd::SimdPath;
 use core::f64::consts::PI;
 
 fn close(a: f64, b: f64, tol: f64) -> bool {
@@ -88,8 +89,8 @@ fn special_cases() {
     assert_eq!(cel(f64::INFINITY, 1.0, 1.0, 1.0), 0.0);
 }
 
-/// The fraction form against the plain Landen iteration at the corners of its domain,
-/// held to 4e-15 of the larger of the c and s parts.
+/// The fraction form, fused and plain, against the plain Landen iteration at the corners of its
+/// domain, held to 4e-15 of the larger of the c and s parts.
 #[test]
 fn fraction_path_matches_the_landen_path() {
     let moduli = [THREE_STEP_MIN_KC, 0.0041, 0.01, 0.1, 0.5, 0.999, 1.0];
@@ -109,12 +110,17 @@ fn fraction_path_matches_the_landen_path() {
                 let s_part = cel_core(kc, p, 0.0, 1.0);
                 for &(c, s) in &weights {
                     let want = cel_core(kc, p, c, s);
-                    let got = cel_fraction(kc, p, c, s);
                     let scale = (c * c_part).abs().max((s * s_part).abs());
-                    assert!(
-                        (got - want).abs() <= 4e-15 * scale,
-                        "kc {kc}, p {p}, c {c}, s {s}: {got} vs {want}"
-                    );
+                    // Both roundings: fused (the AVX2 and AVX-512 paths) and plain (portable).
+                    for got in [
+                        cel_fraction::<true>(kc, p, c, s),
+                        cel_fraction::<false>(kc, p, c, s),
+                    ] {
+                        assert!(
+                            (got - want).abs() <= 4e-15 * scale,
+                            "kc {kc}, p {p}, c {c}, s {s}: {got} vs {want}"
+                        );
+                    }
                 }
             }
         }
@@ -133,8 +139,8 @@ fn fraction_path_matches_the_landen_path() {
     ));
 }
 
-/// Every batch path against the scalar kernel: the dispatched one (AVX-512 here) and the
-/// portable one, on a spread that mixes in special lanes and on one wholly inside the
+/// Every batch path this CPU supports against the scalar kernel of the same path (and the
+/// process's scalar kernel), on a spread that mixes in special lanes and on one wholly inside the
 /// fraction form's domain (so that whole vector groups take it).
 #[test]
 fn batch_matches_scalar() {
@@ -172,24 +178,27 @@ fn batch_matches_scalar() {
             p[7] = 0.0;
             s[7] = 0.0;
         }
-        let mut dispatched = vec![0.0; n];
-        let mut portable = vec![0.0; n];
-        cel_batch(&kc, &p, &c, &s, &mut dispatched);
-        cel_batch_generic(&kc, &p, &c, &s, &mut portable);
-        for i in 0..n {
-            let want = cel(kc[i], p[i], c[i], s[i]);
-            let scale = (c[i] * cel(kc[i], p[i], 1.0, 0.0))
-                .abs()
-                .max((s[i] * cel(kc[i], p[i], 0.0, 1.0)).abs());
-            for (path, got) in [("dispatched", dispatched[i]), ("portable", portable[i])] {
-                assert!(
-                    (got - want).abs() <= 4e-15 * scale || (got.is_infinite() && want == got),
-                    "{name} {path} lane {i}: cel({}, {}, {}, {}) = {got} vs {want}",
-                    kc[i],
-                    p[i],
-                    c[i],
-                    s[i]
-                );
+        for path in SimdPath::supported() {
+            let mut got = vec![0.0; n];
+            cel_batch_on(path, &kc, &p, &c, &s, &mut got).expect("a supported path");
+            for i in 0..n {
+                let want = cel(kc[i], p[i], c[i], s[i]);
+                let same_path = cel_on(path, kc[i], p[i], c[i], s[i]).expect("a supported path");
+                let scale = (c[i] * cel(kc[i], p[i], 1.0, 0.0))
+                    .abs()
+                    .max((s[i] * cel(kc[i], p[i], 0.0, 1.0)).abs());
+                for (what, want) in [("process scalar", want), ("scalar", same_path)] {
+                    assert!(
+                        (got[i] - want).abs() <= 4e-15 * scale
+                            || (got[i].is_infinite() && want == got[i]),
+                        "{name} {path} lane {i}: cel({}, {}, {}, {}) = {} vs {what} {want}",
+                        kc[i],
+                        p[i],
+                        c[i],
+                        s[i],
+                        got[i]
+                    );
+                }
             }
         }
     }

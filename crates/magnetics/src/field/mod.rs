@@ -44,14 +44,16 @@
 //! - `cylinder`: the cylinder's field ([`cylinder_field`]), its far-field series and singular
 //!   cases;
 //! - `bodies`: solenoid, ring, thick coil and [`Body`](crate::Body) fields built from it;
-//! - `batch`: [`cylinder_field_batch`]; `avx512`: its AVX-512 body (x86_64 only).
+//! - `batch`: [`cylinder_field_batch`] and its run-time dispatch; `avx512`: its AVX-512 body
+//!   (x86_64 only); `chunks`: the chunk code of its AVX2 and portable paths.
 
 #[cfg(target_arch = "x86_64")]
 mod avx512;
 mod batch;
 mod bodies;
+mod chunks;
 mod cylinder;
 
-pub use batch::cylinder_field_batch;
+pub use batch::{cylinder_field_batch, cylinder_field_batch_on};
 pub use bodies::{body_field, ring_field, solenoid_field, thick_coil_field};
 pub use cylinder::{cylinder_field, FAR_FIELD_RADII};
