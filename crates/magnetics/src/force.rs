@@ -213,6 +213,26 @@ fn face_pairs_with_slopes4(r1: f64, r2: f64, d: [f64; 4]) -> ([f64; 4], [f64; 4]
 /// spring's stiffness is its negative. Coils are not accepted (their force is linear in current
 /// and follows from [`body_force`]).
 pub fn magnet_pair_force_and_slope(lower: &Magnet, upper: &Magnet) -> (f64, f64) {
+    #[cfg(target_arch = "x86_64")]
+    if crate::simd::has_avx2() {
+        // SAFETY: `has_avx2` confirmed AVX2.
+        return unsafe { magnet_pair_avx2(lower, upper) };
+    }
+    magnet_pair_generic(lower, upper)
+}
+
+/// [`magnet_pair_force_and_slope`] compiled with AVX2 (see [`body_force_avx2`]).
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn magnet_pair_avx2(lower: &Magnet, upper: &Magnet) -> (f64, f64) {
+    magnet_pair_generic(lower, upper)
+}
+
+#[inline(always)]
+fn magnet_pair_generic(lower: &Magnet, upper: &Magnet) -> (f64, f64) {
     let dz = upper.z_center - lower.z_center;
     let half_sum = 0.5 * (lower.height + upper.height);
     let half_diff = 0.5 * (upper.height - lower.height);
@@ -294,6 +314,27 @@ pub fn axial_force(
 
 /// The force of [`axial_force`] without validation, for models that build known-good bodies.
 pub fn body_force(source: &Body, target: &Body, rule: &GaussLegendre) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    if crate::simd::has_avx2() {
+        // SAFETY: `has_avx2` confirmed AVX2.
+        return unsafe { body_force_avx2(source, target, rule) };
+    }
+    body_force_generic(source, target, rule)
+}
+
+/// [`body_force`] compiled with AVX2 (no FMA: the same operations, so the same bits, as the
+/// portable build; only the vectors are wider).
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn body_force_avx2(source: &Body, target: &Body, rule: &GaussLegendre) -> f64 {
+    body_force_generic(source, target, rule)
+}
+
+#[inline(always)]
+fn body_force_generic(source: &Body, target: &Body, rule: &GaussLegendre) -> f64 {
     if source.canonical_key() <= target.canonical_key() {
         ordered_force(source, target, rule)
     } else {
@@ -302,6 +343,7 @@ pub fn body_force(source: &Body, target: &Body, rule: &GaussLegendre) -> f64 {
 }
 
 /// Force on `second` from `first`, integrating with `first` outermost.
+#[inline(always)]
 fn ordered_force(first: &Body, second: &Body, rule: &GaussLegendre) -> f64 {
     let (_, _, h1, z1) = first.extent();
     let (_, _, h2, z2) = second.extent();
@@ -534,6 +576,26 @@ fn coincident_sheets4(r1: [f64; 4], r2: [f64; 4], h: f64) -> [f64; 4] {
 /// reference coils; very short coils (`h/r` below 1e-2) lose digits to the difference
 /// `U1(h) - U1(0)`, about `eps U1(0) / V`.
 pub fn coil_self_inductance(r_inner: f64, r_outer: f64, height: f64, turns: f64) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    if crate::simd::has_avx2() {
+        // SAFETY: `has_avx2` confirmed AVX2.
+        return unsafe { coil_self_inductance_avx2(r_inner, r_outer, height, turns) };
+    }
+    coil_self_inductance_generic(r_inner, r_outer, height, turns)
+}
+
+/// [`coil_self_inductance`] compiled with AVX2 (see [`body_force_avx2`]).
+///
+/// # Safety
+/// The CPU must support AVX2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn coil_self_inductance_avx2(r_inner: f64, r_outer: f64, height: f64, turns: f64) -> f64 {
+    coil_self_inductance_generic(r_inner, r_outer, height, turns)
+}
+
+#[inline(always)]
+fn coil_self_inductance_generic(r_inner: f64, r_outer: f64, height: f64, turns: f64) -> f64 {
     let scale = MU0 * turns * turns / (height * height);
     let width = r_outer - r_inner;
     if width == 0.0 {

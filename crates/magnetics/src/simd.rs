@@ -32,7 +32,9 @@
 //! that the portable one rounds twice, and the AVX-512 path's refined estimates round
 //! differently from the divider. The kernels the device models and sweeps run (the face-pair
 //! sums of [`crate::force`], the field kernels behind them) contain no fused or estimated
-//! operation, so every sweep gives the same bits on every path and every CPU.
+//! operation, so every sweep gives the same bits on every path and every CPU: on the AVX2 and
+//! AVX-512 paths they run a build compiled with AVX2 but not FMA, wider vectors for the same
+//! operations.
 
 use std::fmt;
 use std::str::FromStr;
@@ -171,6 +173,15 @@ pub fn simd_path() -> SimdPath {
             best
         }
     })
+}
+
+/// Whether the process's path has AVX2 (the AVX2 and AVX-512 paths): the force kernels then run
+/// their AVX2 build, which performs the same operations as the portable one (no fused
+/// multiply-add), four lanes wide instead of two.
+#[inline]
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+pub(crate) fn has_avx2() -> bool {
+    simd_path() != SimdPath::Portable
 }
 
 #[cfg(test)]
