@@ -98,7 +98,23 @@ unsafe fn cel_batch_avx512(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out: &mu
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn cel_batch_avx2(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out: &mut [f64]) {
-    cel_batch_generic::<true>(kc, p, c, s, out);
+    use super::avx2::{fraction_group, group_inside, GROUP};
+    let n = out.len();
+    let whole = n / GROUP * GROUP;
+    for at in (0..whole).step_by(GROUP) {
+        if group_inside(kc, p, c, s, at) {
+            // SAFETY: the caller guarantees AVX2 and FMA; `at + GROUP <= whole <= n`, and every
+            // slice has length `n` (checked by `cel_batch_path`).
+            unsafe { fraction_group(kc, p, c, s, out, at) };
+        } else {
+            let r = at..at + GROUP;
+            let (k, q, a, b) = (&kc[r.clone()], &p[r.clone()], &c[r.clone()], &s[r.clone()]);
+            cel_batch_generic::<true>(k, q, a, b, &mut out[r]);
+        }
+    }
+    let r = whole..n;
+    let (k, q, a, b) = (&kc[r.clone()], &p[r.clone()], &c[r.clone()], &s[r.clone()]);
+    cel_batch_generic::<true>(k, q, a, b, &mut out[r]);
 }
 
 /// The chunk code of the AVX2 (`FMA = true`) and portable paths.

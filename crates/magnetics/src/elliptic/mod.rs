@@ -65,8 +65,11 @@
 //! - `landen`: the plain iteration, scalar and across lanes (the field and force kernels' entry);
 //! - `legendre`: K, E, Pi and their `_kc` forms;
 //! - `batch`: [`cel_batch`]'s dispatch (see [`crate::simd`]) and the chunk code of its AVX2 and
-//!   portable paths; `avx512`: its AVX-512 body (x86_64).
+//!   portable paths; `avx2`: its AVX2 body for groups inside the fraction form's domain and
+//!   `avx512`: its AVX-512 body (x86_64).
 
+#[cfg(target_arch = "x86_64")]
+mod avx2;
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod avx512;
 mod batch;
