@@ -102,9 +102,9 @@ unsafe fn cel_batch_avx2(kc: &[f64], p: &[f64], c: &[f64], s: &[f64], out: &mut 
     let n = out.len();
     let whole = n / GROUP * GROUP;
     for at in (0..whole).step_by(GROUP) {
-        if group_inside(kc, p, c, s, at) {
-            // SAFETY: the caller guarantees AVX2 and FMA; `at + GROUP <= whole <= n`, and every
-            // slice has length `n` (checked by `cel_batch_path`).
+        // SAFETY (both calls): the caller guarantees AVX2 and FMA; `at + GROUP <= whole <= n`,
+        // and every slice has length `n` (checked by `cel_batch_path`).
+        if unsafe { group_inside(kc, p, c, s, at) } {
             unsafe { fraction_group(kc, p, c, s, out, at) };
         } else {
             let r = at..at + GROUP;

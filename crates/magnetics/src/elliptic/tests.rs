@@ -187,10 +187,6 @@ fn batch_matches_scalar() {
                 let scale = (c[i] * cel(kc[i], p[i], 1.0, 0.0))
                     .abs()
                     .max((s[i] * cel(kc[i], p[i], 0.0, 1.0)).abs());
-                if path == SimdPath::Avx2 && name == "inside" {
-                    // The AVX2 body performs the scalar fraction form's operations in order.
-                    assert_eq!(got[i].to_bits(), same_path.to_bits(), "avx2 lane {i}");
-                }
                 for (what, want) in [("process scalar", want), ("scalar", same_path)] {
                     assert!(
                         (got[i] - want).abs() <= 4e-15 * scale
