@@ -10,7 +10,8 @@ polarization 1.3 T along z) and times, in one sitting on one machine:
 Prints the per-point times and their ratio. Usage (from the repository root):
     python3 scripts/peer_magpylib_field.py [--simd portable|avx2|avx512]
 --simd forces hevis's SIMD path (it sets HEVIS_SIMD for the Rust example, which prints the path
-it ran on); without it hevis takes the best path the CPU has.
+it ran on); without it hevis takes the best path the CPU has. HEVIS_FIELD_TIMING=PATH runs a
+field_timing binary built beforehand instead of `cargo run`.
 Needs numpy and magpylib (pip install magpylib); builds the example with cargo.
 """
 import os
@@ -49,8 +50,11 @@ print(f"magpylib {magpy.__version__}: getB on {N} points: {best:.3f} s, {mag_ns:
 with tempfile.TemporaryDirectory() as tmp:
     path = os.path.join(tmp, "points.f64")
     np.column_stack([r, z, br, bz]).astype("<f8").tofile(path)
+    prebuilt = os.environ.get("HEVIS_FIELD_TIMING")  # a field_timing binary built beforehand
+    command = [prebuilt] if prebuilt else [
+        "cargo", "run", "--release", "-q", "-p", "hevis-magnetics", "--example", "field_timing", "--"]
     out = subprocess.run(
-        ["cargo", "run", "--release", "-q", "-p", "hevis-magnetics", "--example", "field_timing", "--", path],
+        command + [path],
         check=True, capture_output=True, text=True,
         env=dict(os.environ, **({"HEVIS_SIMD": args.simd} if args.simd else {})),
     ).stdout
