@@ -13,6 +13,7 @@
 //!   their coupling coefficients;
 //! - [`thermal`]: a coil's lumped thermal network, the continuous current at a winding limit;
 //! - [`demag`]: the demagnetisation margin of a magnet under the arrangement's field.
+//! - [`simd`]: the run-time choice of SIMD path for the batch kernels (`HEVIS_SIMD`).
 //!
 //! Kernels are pure functions of SI inputs (m, T, A) with no allocation; the geometry types that
 //! validate user input return [`GeometryError`].
@@ -30,6 +31,7 @@ pub mod inductance;
 pub mod materials;
 pub mod moments;
 pub mod quadrature;
+pub mod simd;
 pub mod stack;
 pub mod thermal;
 pub mod tubular;

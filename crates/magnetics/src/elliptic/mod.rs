@@ -54,7 +54,9 @@
 //!   among several integrals of one modulus.
 //!
 //! Measured beside `ellip::cel` on the benchmark's random inputs (`benches/kernels.rs`): the
-//! scalar `cel` 1.2-1.35x faster, [`cel_batch`] about 6x. The scalar kernel is bound by the
+//! scalar `cel` 1.2-1.35x faster on an idle machine (about 1.05-1.1x under heavy load, in the
+//! former `x86-64-v3` build as in this one), [`cel_batch`] 8.7x on the AVX-512 path, 4.1x on
+//! AVX2 and 2.6x portable (one run, see [`crate::simd`] for the paths). The scalar kernel is bound by the
 //! latency of its chain of four dependent square roots and by the FMA work of the steps, not by
 //! the divider any more; a 2x scalar gain would need fewer dependent square roots.
 //!
@@ -64,8 +66,12 @@
 //!   and batch paths;
 //! - `landen`: the plain iteration, scalar and across lanes (the field and force kernels' entry);
 //! - `legendre`: K, E, Pi and their `_kc` forms;
-//! - `batch`: [`cel_batch`]'s dispatch and portable chunks; `avx512`: its AVX-512 body (x86_64).
+//! - `batch`: [`cel_batch`]'s dispatch (see [`crate::simd`]) and the chunk code of its AVX2 and
+//!   portable paths; `avx2`: its AVX2 body for groups inside the fraction form's domain and
+//!   `avx512`: its AVX-512 body (x86_64).
 
+#[cfg(target_arch = "x86_64")]
+mod avx2;
 #[cfg(target_arch = "x86_64")]
 pub(crate) mod avx512;
 mod batch;
@@ -76,8 +82,8 @@ mod legendre;
 #[cfg(test)]
 mod tests;
 
-pub use batch::cel_batch;
-pub use cel::cel;
+pub use batch::{cel_batch, cel_batch_on};
+pub use cel::{cel, cel_on};
 pub use legendre::{ellip_e, ellip_e_kc, ellip_k, ellip_k_kc, ellip_pi, ellip_pi_kc};
 
 pub(crate) use landen::{
