@@ -108,6 +108,8 @@ impl Table {
                 one_line(&e.to_string())
             ))
         };
+        hevis_sweep::sink::mcap::check_chunk_sizes(&bytes)
+            .map_err(|e| Error::Read(format!("{}: {e}", path.display())))?;
         let mut title = None;
         for record in mcap::read::LinearReader::new(&bytes).map_err(bad)? {
             if let mcap::records::Record::Metadata(m) = record.map_err(bad)? {

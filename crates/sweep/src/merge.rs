@@ -4,7 +4,7 @@
 
 use crate::error::{Result, SweepError};
 use crate::shard::{csv_body, load_shards, Manifest};
-use crate::sink::mcap::{mcap_error, McapWriter, RunInfo};
+use crate::sink::mcap::{check_chunk_sizes, mcap_error, McapWriter, RunInfo};
 use crate::sink::parquet::ParquetWriter;
 use crate::sink::parquet_read::{chunk_of, read_table};
 use crate::sink::{AtomicFile, Format};
@@ -75,6 +75,8 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<()> {
             for ((path, manifest), buffer) in shards.iter().zip(&buffers) {
                 let mut index = manifest.start;
                 let reading = || format!("reading {}", path.display());
+                check_chunk_sizes(buffer)
+                    .map_err(|e| SweepError::Shard(format!("{}: {e}", path.display())))?;
                 for message in
                     mcap::MessageStream::new(buffer).map_err(|e| mcap_error(reading(), e))?
                 {
@@ -166,6 +168,7 @@ fn mcap_header(path: &Path, buffer: &[u8]) -> Result<McapHeader> {
     let mut meta = None;
     let mut channel = None;
     let reading = || format!("reading {}", path.display());
+    check_chunk_sizes(buffer).map_err(|e| SweepError::Shard(format!("{}: {e}", path.display())))?;
     for record in mcap::read::LinearReader::new(buffer).map_err(|e| mcap_error(reading(), e))? {
         if let mcap::records::Record::Metadata(m) = record.map_err(|e| mcap_error(reading(), e))? {
             if m.name == "hevis" {

@@ -17,6 +17,28 @@ use std::io::BufWriter;
 /// Nanoseconds of synthetic time per design index.
 pub const NANOS_PER_INDEX: u64 = 1_000_000;
 
+/// Largest uncompressed chunk an MCAP reader of hevis accepts. hevis writes chunks of about
+/// 768 KiB; other writers' defaults are of the same order.
+pub const MAX_CHUNK_BYTES: u64 = 1 << 30;
+
+/// Refuses an MCAP file whose chunk headers claim more than [`MAX_CHUNK_BYTES`] uncompressed.
+/// The `mcap` crate reserves a chunk's claimed size before decompressing it, so a damaged
+/// header (`merge` fuzzing found one claiming 8e18 bytes) aborts the process on the failed
+/// allocation instead of returning an error; every MCAP reader of hevis calls this first.
+pub fn check_chunk_sizes(bytes: &[u8]) -> std::result::Result<(), String> {
+    for record in mcap::read::LinearReader::new(bytes).map_err(|e| e.to_string())? {
+        if let mcap::records::Record::Chunk { header, .. } = record.map_err(|e| e.to_string())? {
+            if header.uncompressed_size > MAX_CHUNK_BYTES {
+                return Err(format!(
+                    "a chunk claims {} bytes uncompressed, more than {MAX_CHUNK_BYTES}: a damaged file",
+                    header.uncompressed_size
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Encodes rows as JSON objects, one message each.
 pub struct McapEncoder {
     layout: Layout,
