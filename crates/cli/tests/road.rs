@@ -182,3 +182,63 @@ fn bad_input_is_one_line_exit_2_and_nothing_written() {
     usage_error(&["sweep", "road", "--c-sky", "-100", "-o", o], "-100");
     assert!(!Path::new(o).exists());
 }
+
+/// `hevis optimize road`: the generic optimiser takes the road model like any other, its
+/// designs' rows what `sweep road` gives for their inputs.
+#[test]
+fn optimize_road_runs_through_the_generic_optimiser() {
+    let dir = tempfile::tempdir().unwrap();
+    let front = dir.path().join("front.csv");
+    let out = hevis()
+        .args([
+            "optimize",
+            "road",
+            "--controller",
+            "skyhook",
+            "--duration-s",
+            "4",
+        ])
+        .args(["--c-sky", "lin:500:5000:2", "--rl-ohm", "lin:1:50:2"])
+        .args([
+            "--minimize",
+            "ride_comfort,road_holding",
+            "--maximize",
+            "power_W",
+        ])
+        .args(["--population", "8", "--generations", "2", "-q", "-o"])
+        .arg(&front)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = std::fs::read_to_string(&front).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert!(!rows.is_empty());
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    // The first design again through the sweep: the same objectives.
+    let row = &rows[0];
+    let again = stdout_of(&[
+        "sweep",
+        "road",
+        "--controller",
+        "skyhook",
+        "--duration-s",
+        "4",
+        "--c-sky",
+        row[col("c_sky")],
+        "--rl-ohm",
+        row[col("rl_ohm")],
+        "-q",
+    ]);
+    let swept: Vec<&str> = again.lines().nth(1).unwrap().split(',').collect();
+    let sweep_header: Vec<&str> = again.lines().next().unwrap().split(',').collect();
+    for name in ["ride_comfort", "road_holding", "power_W"] {
+        let k = sweep_header.iter().position(|h| *h == name).unwrap();
+        assert_eq!(swept[k], row[col(name)], "{name}");
+    }
+}
