@@ -21,19 +21,60 @@ pub const NANOS_PER_INDEX: u64 = 1_000_000;
 /// 768 KiB; other writers' defaults are of the same order.
 pub const MAX_CHUNK_BYTES: u64 = 1 << 30;
 
-/// Refuses an MCAP file whose chunk headers claim more than [`MAX_CHUNK_BYTES`] uncompressed.
-/// The `mcap` crate reserves a chunk's claimed size before decompressing it, so a damaged
-/// header (`merge` fuzzing found one claiming 8e18 bytes) aborts the process on the failed
-/// allocation instead of returning an error; every MCAP reader of hevis calls this first.
+/// Refuses an MCAP file whose chunks claim more than they hold: a chunk header claiming more
+/// than [`MAX_CHUNK_BYTES`] uncompressed, a chunk that does not decompress to its claimed
+/// size, or a record inside a chunk longer than the rest of the chunk. The `mcap` crate's
+/// message stream reserves such claimed sizes before reading them, so a damaged file
+/// (`merge` fuzzing found chunks and records claiming 8e18 bytes) aborts the process on the
+/// failed allocation instead of returning an error; every MCAP reader of hevis calls this
+/// first. Chunks are uncompressed or zstd, as hevis writes them; another compression is
+/// refused.
 pub fn check_chunk_sizes(bytes: &[u8]) -> std::result::Result<(), String> {
     for record in mcap::read::LinearReader::new(bytes).map_err(|e| e.to_string())? {
-        if let mcap::records::Record::Chunk { header, .. } = record.map_err(|e| e.to_string())? {
-            if header.uncompressed_size > MAX_CHUNK_BYTES {
+        let mcap::records::Record::Chunk { header, data } = record.map_err(|e| e.to_string())?
+        else {
+            continue;
+        };
+        let claimed = header.uncompressed_size;
+        if claimed > MAX_CHUNK_BYTES {
+            return Err(format!(
+                "a chunk claims {claimed} bytes uncompressed, more than {MAX_CHUNK_BYTES}: a damaged file"
+            ));
+        }
+        let content = match header.compression.as_str() {
+            "" => data,
+            "zstd" => std::borrow::Cow::Owned(
+                zstd::bulk::decompress(&data, claimed as usize)
+                    .map_err(|e| format!("a chunk does not decompress ({e}): a damaged file"))?,
+            ),
+            other => {
                 return Err(format!(
-                    "a chunk claims {} bytes uncompressed, more than {MAX_CHUNK_BYTES}: a damaged file",
-                    header.uncompressed_size
+                    "a chunk compressed with '{other}', which hevis does not write"
+                ))
+            }
+        };
+        if content.len() as u64 != claimed {
+            return Err(format!(
+                "a chunk holds {} bytes, its header says {claimed}: a damaged file",
+                content.len()
+            ));
+        }
+        // Each record: opcode (1 byte), length (u64, little-endian), body.
+        let mut rest: &[u8] = &content;
+        while !rest.is_empty() {
+            let Some(length) = rest.get(1..9) else {
+                return Err("a record inside a chunk is cut short: a damaged file".to_string());
+            };
+            let mut le = [0u8; 8];
+            le.copy_from_slice(length);
+            let length = u64::from_le_bytes(le);
+            let body = (rest.len() - 9) as u64;
+            if length > body {
+                return Err(format!(
+                    "a record inside a chunk claims {length} bytes, {body} remain: a damaged file"
                 ));
             }
+            rest = &rest[9 + length as usize..];
         }
     }
     Ok(())
