@@ -54,9 +54,15 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<()> {
             file.commit()
         }
         Format::Mcap => {
+            // Every shard's chunks are checked once, before any is streamed.
             let buffers: Vec<Vec<u8>> = shards
                 .iter()
-                .map(|(path, _)| read(path))
+                .map(|(path, _)| {
+                    let buffer = read(path)?;
+                    check_chunk_sizes(&buffer)
+                        .map_err(|e| SweepError::Shard(format!("{}: {e}", path.display())))?;
+                    Ok(buffer)
+                })
                 .collect::<Result<_>>()?;
             let (topic, schema_name, schema, meta) = mcap_header(&shards[0].0, &buffers[0])?;
             let total = shards[0].1.total;
@@ -75,8 +81,6 @@ pub fn merge(out: &Path, shards: &[PathBuf]) -> Result<()> {
             for ((path, manifest), buffer) in shards.iter().zip(&buffers) {
                 let mut index = manifest.start;
                 let reading = || format!("reading {}", path.display());
-                check_chunk_sizes(buffer)
-                    .map_err(|e| SweepError::Shard(format!("{}: {e}", path.display())))?;
                 for message in
                     mcap::MessageStream::new(buffer).map_err(|e| mcap_error(reading(), e))?
                 {
@@ -163,12 +167,12 @@ type McapHeader = (
     std::collections::BTreeMap<String, String>,
 );
 
-/// The topic, schema name, schema text and `hevis` metadata of a shard.
+/// The topic, schema name, schema text and `hevis` metadata of a shard whose chunks
+/// [`check_chunk_sizes`] has passed.
 fn mcap_header(path: &Path, buffer: &[u8]) -> Result<McapHeader> {
     let mut meta = None;
     let mut channel = None;
     let reading = || format!("reading {}", path.display());
-    check_chunk_sizes(buffer).map_err(|e| SweepError::Shard(format!("{}: {e}", path.display())))?;
     for record in mcap::read::LinearReader::new(buffer).map_err(|e| mcap_error(reading(), e))? {
         if let mcap::records::Record::Metadata(m) = record.map_err(|e| mcap_error(reading(), e))? {
             if m.name == "hevis" {
