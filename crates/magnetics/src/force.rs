@@ -57,7 +57,9 @@
 //! faster than each face term).
 
 use crate::body::{check_disjoint, Body, Magnet, Radial};
-use crate::elliptic::{cel_lanes, cel_pair_positive, cel_pairs_wide, cel_wide, Lane};
+#[cfg(test)]
+use crate::elliptic::cel_wide;
+use crate::elliptic::{cel_lanes, cel_pair_positive, cel_pairs_wide, Lane};
 use crate::quadrature::GaussLegendre;
 use crate::{GeometryError, MU0};
 
@@ -148,7 +150,7 @@ fn unit_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64) -> f64 {
 /// The signed face-pair sum for unit polarizations, without the far-field switch (bodies make
 /// that decision once for all their sub-cylinders).
 #[inline(always)]
-fn near_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64) -> f64 {
+pub(crate) fn near_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64) -> f64 {
     let half_sum = 0.5 * (h1 + h2);
     let half_diff = 0.5 * (h2 - h1);
     let w = face_pairs4(
@@ -161,9 +163,10 @@ fn near_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64) -> f64 {
 
 /// [`face_pair`] and its derivative [`face_pair_derivative`] at four separations of one radius
 /// pair: the three integrals of each modulus (the two of `W` and Maxwell's `cel(kc, 1, 1, -1)`,
-/// whose first step is done from the geometry) share one iteration.
-#[inline(always)]
-fn face_pairs_with_slopes4(r1: f64, r2: f64, d: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+/// whose first step is done from the geometry) share one iteration. The kernels use the batched
+/// form of [`crate::force_batch`]; this pair-by-pair form is what the tests compare it with.
+#[cfg(test)]
+pub(crate) fn face_pairs_with_slopes4(r1: f64, r2: f64, d: [f64; 4]) -> ([f64; 4], [f64; 4]) {
     if r1 == 0.0 || r2 == 0.0 {
         return ([0.0; 4], [0.0; 4]);
     }
@@ -214,6 +217,11 @@ fn face_pairs_with_slopes4(r1: f64, r2: f64, d: [f64; 4]) -> ([f64; 4], [f64; 4]
 /// and follows from [`body_force`]).
 pub fn magnet_pair_force_and_slope(lower: &Magnet, upper: &Magnet) -> (f64, f64) {
     #[cfg(target_arch = "x86_64")]
+    if crate::simd::has_avx512() {
+        // SAFETY: `has_avx512` confirmed AVX-512F.
+        return unsafe { magnet_pair_avx512(lower, upper) };
+    }
+    #[cfg(target_arch = "x86_64")]
     if crate::simd::has_avx2() {
         // SAFETY: `has_avx2` confirmed AVX2.
         return unsafe { magnet_pair_avx2(lower, upper) };
@@ -231,19 +239,37 @@ unsafe fn magnet_pair_avx2(lower: &Magnet, upper: &Magnet) -> (f64, f64) {
     magnet_pair_generic(lower, upper)
 }
 
+/// [`magnet_pair_force_and_slope`] compiled with AVX-512F (see [`body_force_avx512`]).
+///
+/// # Safety
+/// The CPU must support AVX-512F.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn magnet_pair_avx512(lower: &Magnet, upper: &Magnet) -> (f64, f64) {
+    magnet_pair_generic(lower, upper)
+}
+
 #[inline(always)]
 fn magnet_pair_generic(lower: &Magnet, upper: &Magnet) -> (f64, f64) {
     let dz = upper.z_center - lower.z_center;
-    let half_sum = 0.5 * (lower.height + upper.height);
-    let half_diff = 0.5 * (upper.height - lower.height);
-    let separations = [dz + half_diff, dz - half_diff, dz + half_sum, dz - half_sum];
+    let separations = crate::force_batch::separations(lower.height, upper.height, dz);
+    let (ro, ri) = (upper.r_outer, upper.r_inner);
+    let (lo, li) = (lower.r_outer, lower.r_inner);
+    // The four radius pairs in one batch, summed in the order of the pair-by-pair kernel.
+    let (w, ws) = crate::force_batch::magnet_face_pairs(
+        [(lo, ro), (lo, ri), (li, ro), (li, ri)],
+        separations,
+    );
     let (mut force, mut slope) = (0.0, 0.0);
-    for (ra, sa) in [(lower.r_outer, 1.0), (lower.r_inner, -1.0)] {
-        for (rb, sb) in [(upper.r_outer, 1.0), (upper.r_inner, -1.0)] {
-            let (w, ws) = face_pairs_with_slopes4(ra, rb, separations);
-            force += sa * sb * ((w[0] + w[1]) - (w[2] + w[3]));
-            slope += sa * sb * ((ws[0] + ws[1]) - (ws[2] + ws[3]));
-        }
+    for p in 0..4 {
+        // (outer, outer), (outer, inner), (inner, outer), (inner, inner): signs + - for each.
+        let (sa, sb) = (
+            if p < 2 { 1.0 } else { -1.0 },
+            if p % 2 == 0 { 1.0 } else { -1.0 },
+        );
+        let (w, ws) = (w[p], ws[p]);
+        force += sa * sb * ((w[0] + w[1]) - (w[2] + w[3]));
+        slope += sa * sb * ((ws[0] + ws[1]) - (ws[2] + ws[3]));
     }
     let factor = -lower.polarization * upper.polarization / (2.0 * MU0);
     (factor * force, factor * slope)
@@ -315,6 +341,11 @@ pub fn axial_force(
 /// The force of [`axial_force`] without validation, for models that build known-good bodies.
 pub fn body_force(source: &Body, target: &Body, rule: &GaussLegendre) -> f64 {
     #[cfg(target_arch = "x86_64")]
+    if crate::simd::has_avx512() {
+        // SAFETY: `has_avx512` confirmed AVX-512F.
+        return unsafe { body_force_avx512(source, target, rule) };
+    }
+    #[cfg(target_arch = "x86_64")]
     if crate::simd::has_avx2() {
         // SAFETY: `has_avx2` confirmed AVX2.
         return unsafe { body_force_avx2(source, target, rule) };
@@ -330,6 +361,18 @@ pub fn body_force(source: &Body, target: &Body, rule: &GaussLegendre) -> f64 {
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn body_force_avx2(source: &Body, target: &Body, rule: &GaussLegendre) -> f64 {
+    body_force_generic(source, target, rule)
+}
+
+/// [`body_force`] compiled with AVX-512F: eight lanes wide, the same operations again (the
+/// feature enables fused multiply-add instructions, but Rust never contracts `a * b + c` into
+/// one, and these kernels call no `mul_add`), so the same bits as the portable build.
+///
+/// # Safety
+/// The CPU must support AVX-512F.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn body_force_avx512(source: &Body, target: &Body, rule: &GaussLegendre) -> f64 {
     body_force_generic(source, target, rule)
 }
 
@@ -353,8 +396,45 @@ fn ordered_force(first: &Body, second: &Body, rule: &GaussLegendre) -> f64 {
     if use_far_series(dz, h1, h2, r_max, reach) {
         return crate::moments::far_force(first, second, dz);
     }
-    let f = |r1: f64, r2: f64| near_cylinders_force(r1, h1, r2, h2, dz);
-    match (first.radial(), second.radial()) {
+    // The radial sums visit the radius pairs in an order that does not depend on the values:
+    // a first pass records the pairs, they are evaluated in wide batches, and a second pass
+    // sums the values in the same order (the same bits as evaluating each pair as visited).
+    let mut pairs = [(0.0, 0.0); RECORDED_PAIRS];
+    let mut count = 0;
+    radial_sum(first.radial(), second.radial(), rule, |r1, r2| {
+        if count < RECORDED_PAIRS {
+            pairs[count] = (r1, r2);
+        }
+        count += 1;
+        0.0
+    });
+    if count > RECORDED_PAIRS {
+        let f = |r1: f64, r2: f64| near_cylinders_force(r1, h1, r2, h2, dz);
+        return radial_sum(first.radial(), second.radial(), rule, f);
+    }
+    let mut values = [0.0; RECORDED_PAIRS];
+    crate::force_batch::near_forces(&pairs[..count], h1, h2, dz, &mut values[..count]);
+    let mut next = 0;
+    radial_sum(first.radial(), second.radial(), rule, |_, _| {
+        next += 1;
+        values[next - 1]
+    })
+}
+
+/// The radius pairs a body pair's force is recorded for and evaluated in batches (more, as for
+/// two thick coils at high orders, are evaluated one by one as visited).
+const RECORDED_PAIRS: usize = 512;
+
+/// `Σ J1 J2 f(r1, r2)` over the two bodies' radial distributions: the cylinders' sums and the
+/// thick coils' Gauss-Legendre integrals (split at the kinks), `first` outermost.
+#[inline(always)]
+fn radial_sum(
+    first: Radial,
+    second: Radial,
+    rule: &GaussLegendre,
+    mut f: impl FnMut(f64, f64) -> f64,
+) -> f64 {
+    match (first, second) {
         (
             Radial::Cylinders {
                 count: n1,

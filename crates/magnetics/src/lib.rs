@@ -27,6 +27,7 @@ pub mod error;
 pub mod fem;
 pub mod field;
 pub mod force;
+mod force_batch;
 pub mod inductance;
 pub mod materials;
 pub mod moments;

@@ -184,6 +184,14 @@ pub(crate) fn has_avx2() -> bool {
     simd_path() != SimdPath::Portable
 }
 
+/// Whether the process's path is AVX-512: the force kernels then run their AVX-512F build, the
+/// same operations again, eight lanes wide.
+#[inline]
+#[cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+pub(crate) fn has_avx512() -> bool {
+    simd_path() == SimdPath::Avx512
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -216,6 +216,104 @@ pub(crate) fn cel_wide<const W: usize, const L: usize>(
     out
 }
 
+/// [`cel_wide`] for `W / G` independent groups of `G` moduli in one batch (group `j` is moduli
+/// `j G .. (j + 1) G`): each group steps exactly as its own `cel_wide::<G, L>` call would, until
+/// its own slowest modulus has converged, and is then frozen (every update is a select), so
+/// each value is identical to the bit to the group's own call, whatever else shares the batch.
+///
+/// This lets a kernel gather many small groups (the face pairs of one radius pair, whose
+/// values the existing results and tests are defined by) into wide vectors; a group that
+/// converges early only idles in its lanes.
+#[inline(always)]
+pub(crate) fn cel_wide_groups<const W: usize, const L: usize, const G: usize>(
+    kc: [f64; W],
+    lanes: [[Lane; W]; L],
+) -> [[f64; W]; L] {
+    let mut k = kc;
+    let mut g = [1.0; W];
+    let mut em = [0.0; W];
+    let mut kk = kc;
+    for i in 0..W {
+        em[i] = 1.0 + kc[i];
+    }
+    let mut pp = [[0.0; W]; L];
+    let mut cc = [[0.0; W]; L];
+    let mut ss = [[0.0; W]; L];
+    for l in 0..L {
+        for i in 0..W {
+            (pp[l][i], cc[l][i], ss[l][i]) = (lanes[l][i].pp, lanes[l][i].cc, lanes[l][i].ss);
+        }
+    }
+    for _ in 0..MAX_STEPS {
+        let mut own = [false; W];
+        for i in 0..W {
+            let gap = g[i] - k[i];
+            own[i] = gap * gap > DELTA_MAX * em[i] * em[i];
+        }
+        let mut active = [false; W];
+        let mut any = false;
+        for j in 0..W / G {
+            let mut pending = false;
+            for m in 0..G {
+                pending |= own[j * G + m];
+            }
+            for m in 0..G {
+                active[j * G + m] = pending;
+            }
+            any |= pending;
+        }
+        if !any {
+            break;
+        }
+        for i in 0..W {
+            let on = active[i];
+            let k_next = 2.0 * kk[i].sqrt();
+            let kk_next = k_next * em[i];
+            let mut product = 1.0;
+            for row in &pp {
+                product *= row[i];
+            }
+            let inverse = 1.0 / product;
+            let mut reciprocal = [inverse; L];
+            for (l, r) in reciprocal.iter_mut().enumerate() {
+                for (m, row) in pp.iter().enumerate() {
+                    if m != l {
+                        *r *= row[i];
+                    }
+                }
+            }
+            for l in 0..L {
+                let f = cc[l][i];
+                let c_next = f + ss[l][i] * reciprocal[l];
+                let gl = kk_next * reciprocal[l];
+                let s_next = 2.0 * (ss[l][i] + f * gl);
+                let p_next = pp[l][i] + gl;
+                cc[l][i] = if on { c_next } else { cc[l][i] };
+                ss[l][i] = if on { s_next } else { ss[l][i] };
+                pp[l][i] = if on { p_next } else { pp[l][i] };
+            }
+            let g_next = em[i];
+            let em_next = em[i] + k_next;
+            k[i] = if on { k_next } else { k[i] };
+            kk[i] = if on { kk_next } else { kk[i] };
+            g[i] = if on { g_next } else { g[i] };
+            em[i] = if on { em_next } else { em[i] };
+        }
+    }
+    let mut out = [[0.0; W]; L];
+    for l in 0..L {
+        for i in 0..W {
+            out[l][i] = Lane {
+                pp: pp[l][i],
+                cc: cc[l][i],
+                ss: ss[l][i],
+            }
+            .finish(em[i], g[i] - k[i]);
+        }
+    }
+    out
+}
+
 /// Two integrals for each of `W` moduli: [`cel_wide`] with lanes `a` and `b`.
 #[inline(always)]
 pub(crate) fn cel_pairs_wide<const W: usize>(

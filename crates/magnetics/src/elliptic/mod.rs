@@ -87,6 +87,6 @@ pub use cel::{cel, cel_on};
 pub use legendre::{ellip_e, ellip_e_kc, ellip_k, ellip_k_kc, ellip_pi, ellip_pi_kc};
 
 pub(crate) use landen::{
-    cel_lanes, cel_p1_cos2_minus_sin2, cel_pair_positive, cel_pairs_wide, cel_wide, landen_steps,
-    Lane,
+    cel_lanes, cel_p1_cos2_minus_sin2, cel_pair_positive, cel_pairs_wide, cel_wide,
+    cel_wide_groups, landen_steps, Lane,
 };

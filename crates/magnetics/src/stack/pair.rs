@@ -349,16 +349,18 @@ impl<'a> StackPair<'a> {
     /// [`StackPair::equilibrium_gap`] started from `start` (clamped into the search), with
     /// `dF0/dz` at the gap found: a start near the answer (the design gap, in a sweep) saves
     /// most of the Newton steps, and the last step's slope saves the stiffness's evaluation.
+    ///
+    /// The ends of the search are evaluated only when the iteration has not already shown what
+    /// they would: `F0` falls with the gap, so once a gap inside with `F0 > load` (`< load`) has
+    /// been seen, the lower (upper) end carries (cannot carry) the load too. An end is checked
+    /// when a Newton step would leave the search through it, or after the iteration if the
+    /// bracket never moved off it. The iterates, and so the answer, are the same as with both
+    /// ends evaluated first; a converged search inside saves those two evaluations.
     fn equilibrium_from(&self, load: f64, search: (f64, f64), start: f64) -> Option<(f64, f64)> {
         let (mut low, mut high) = search;
-        let (f_low, _) = self.magnet_force_and_slope(low);
-        if f_low < load {
-            return None;
-        }
-        let (f_high, _) = self.magnet_force_and_slope(high);
-        if f_high > load {
-            return None;
-        }
+        let (mut low_checked, mut high_checked) = (false, false);
+        // F0 at an end of the search.
+        let carries = |end: f64| self.magnet_force_and_slope(end).0;
         let target = load.ln();
         let mut z = if start > low && start < high {
             start
@@ -366,6 +368,7 @@ impl<'a> StackPair<'a> {
             0.5 * (low + high)
         };
         let mut slope = f64::NAN;
+        let mut found = None;
         for _ in 0..100 {
             let (f, df) = self.magnet_force_and_slope(z);
             slope = df;
@@ -376,6 +379,18 @@ impl<'a> StackPair<'a> {
             }
             // d ln F / dz = slope / f
             let newton = z - (f.ln() - target) * f / df;
+            if !(newton > low) && low == search.0 && !low_checked {
+                if carries(search.0) < load {
+                    return None;
+                }
+                low_checked = true;
+            }
+            if !(newton < high) && high == search.1 && !high_checked {
+                if carries(search.1) > load {
+                    return None;
+                }
+                high_checked = true;
+            }
             let next = if newton > low && newton < high && newton.is_finite() {
                 newton
             } else {
@@ -387,11 +402,25 @@ impl<'a> StackPair<'a> {
                 if (next - z).abs() > 1e-9 * z {
                     slope = self.magnet_force_and_slope(next).1;
                 }
-                return Some((next, slope));
+                found = Some((next, slope));
+                break;
             }
             z = next;
         }
-        Some((z, slope))
+        // A converged root well inside the search (beyond the iteration's 1e-12) settles both
+        // ends by monotonicity; one at an end, or no convergence, has them evaluated.
+        let inside = |end: f64, towards: f64| match found {
+            Some((root, _)) => (root - end) * towards > 1e-9 * end,
+            None => false,
+        };
+        if low == search.0 && !low_checked && !inside(search.0, 1.0) && carries(search.0) < load {
+            return None;
+        }
+        if high == search.1 && !high_checked && !inside(search.1, -1.0) && carries(search.1) > load
+        {
+            return None;
+        }
+        Some(found.unwrap_or((z, slope)))
     }
 
     /// Every design figure at `gap` (m) and `current` (A).

@@ -11,7 +11,7 @@
 use super::pair::{Equilibrium, StackError, StackGeometry, StackMaterials, StackPair};
 use crate::fem::stack::{StackFem, StackIron};
 use crate::fem::{FemError, StudyOptions, TopologyCache};
-use crate::quadrature::{GaussLegendre, MAX_ORDER};
+use crate::quadrature::GaussLegendre;
 use thiserror::Error;
 
 /// One stack design at one operating point (SI).
@@ -33,7 +33,7 @@ pub enum StackMethod {
     /// The exact kernels (configuration 1 only), the coils' radial integrals by Gauss-Legendre
     /// quadrature of `coil_order` points.
     Analytic {
-        /// Quadrature points of a coil's radial integral (1 to [`MAX_ORDER`]).
+        /// Quadrature points of a coil's radial integral (1 to [`crate::quadrature::MAX_ORDER`]).
         coil_order: usize,
     },
     /// Axisymmetric finite elements.
@@ -130,11 +130,12 @@ pub enum StackStudyError {
     Fem(#[from] FemError),
 }
 
-/// The stack study: the analytic kernels' quadrature rules built once, and the finite-element
-/// mesh topologies shared by every design point (they change no number, only the time).
+/// The stack study: the finite-element mesh topologies shared by every design point (they change
+/// no number, only the time); the analytic kernels' quadrature rules come from the process-wide
+/// table of [`crate::quadrature::shared_rule`], built once however many studies are made (the
+/// model registry makes one for every command).
 #[derive(Debug)]
 pub struct StackStudy {
-    rules: Vec<GaussLegendre>,
     topologies: TopologyCache,
 }
 
@@ -145,20 +146,16 @@ impl Default for StackStudy {
 }
 
 impl StackStudy {
-    /// The study, with Gauss-Legendre rules of every order precomputed.
+    /// The study (cheap: the quadrature rules are shared, the topologies built on demand).
     pub fn new() -> StackStudy {
-        let rules = (1..=MAX_ORDER)
-            .map(|n| GaussLegendre::new(n).expect("orders 1..=MAX_ORDER are valid"))
-            .collect();
         StackStudy {
-            rules,
             topologies: TopologyCache::new(),
         }
     }
 
     /// The Gauss-Legendre rule of `order` points (clamped to `1..=MAX_ORDER`).
-    fn rule(&self, order: usize) -> &GaussLegendre {
-        &self.rules[order.clamp(1, MAX_ORDER) - 1]
+    fn rule(&self, order: usize) -> &'static GaussLegendre {
+        crate::quadrature::shared_rule(order)
     }
 
     fn fem<'c>(
