@@ -57,9 +57,7 @@
 //! faster than each face term).
 
 use crate::body::{check_disjoint, Body, Magnet, Radial};
-#[cfg(test)]
-use crate::elliptic::cel_wide;
-use crate::elliptic::{cel_lanes, cel_pair_positive, cel_pairs_wide, Lane};
+use crate::elliptic::{cel_lanes, cel_pair_positive, cel_pairs_wide, cel_wide_groups, Lane};
 use crate::quadrature::GaussLegendre;
 use crate::{GeometryError, MU0};
 
@@ -159,54 +157,6 @@ pub(crate) fn near_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64) 
         [dz + half_diff, dz - half_diff, dz + half_sum, dz - half_sum],
     );
     -((w[0] + w[1]) - (w[2] + w[3])) / (2.0 * MU0)
-}
-
-/// [`face_pair`] and its derivative [`face_pair_derivative`] at four separations of one radius
-/// pair: the three integrals of each modulus (the two of `W` and Maxwell's `cel(kc, 1, 1, -1)`,
-/// whose first step is done from the geometry) share one iteration. The kernels use the batched
-/// form of [`crate::force_batch`]; this pair-by-pair form is what the tests compare it with.
-#[cfg(test)]
-pub(crate) fn face_pairs_with_slopes4(r1: f64, r2: f64, d: [f64; 4]) -> ([f64; 4], [f64; 4]) {
-    if r1 == 0.0 || r2 == 0.0 {
-        return ([0.0; 4], [0.0; 4]);
-    }
-    let sum = r1 + r2;
-    let diff = r1 - r2;
-    let q = 4.0 * r1 * r2;
-    let parked = Lane::stepped(1.0, 0.0, 0.0);
-    let mut kc = [1.0; 4];
-    let mut over_d3 = [0.0; 4];
-    let mut singular = [false; 4];
-    let (mut a, mut b, mut c) = ([parked; 4], [parked; 4], [parked; 4]);
-    for i in 0..4 {
-        let d_sq = d[i] * d[i];
-        let d3_sq = sum * sum + d_sq;
-        let near = (diff * diff + d_sq).sqrt();
-        singular[i] = near == 0.0;
-        let inv_d3 = 1.0 / d3_sq.sqrt();
-        let k = if singular[i] { 1.0 } else { near * inv_d3 };
-        kc[i] = k;
-        over_d3[i] = inv_d3;
-        a[i] = Lane::positive(k, 1.0, 0.0, 1.0);
-        if diff != 0.0 {
-            b[i] = Lane::positive(k, sum * k / diff.abs(), 1.0, 0.0);
-        }
-        // cel(kc, 1, 1, -1) after its first step: cc = 0, ss = -2 (1 - kc), 1 - kc = m/(1 + kc).
-        let one_minus_kc = q * inv_d3 * inv_d3 / (1.0 + k);
-        c[i] = Lane::stepped(1.0 + k, 0.0, -2.0 * one_minus_kc);
-    }
-    let [ia, ib, ic] = cel_wide(kc, [a, b, c]);
-    let (mut w, mut slope) = ([0.0; 4], [0.0; 4]);
-    for i in 0..4 {
-        if singular[i] {
-            // Touching equal-radius faces: W = 0, W' = +∞ (W ~ d ln d).
-            slope[i] = f64::INFINITY;
-            continue;
-        }
-        w[i] = q * d[i] * over_d3[i] * (ia[i] - ib[i]);
-        slope[i] = -q * over_d3[i] * ic[i];
-    }
-    (w, slope)
 }
 
 /// The axial force (N) on magnet `upper` from magnet `lower` and its derivative (N/m) as
@@ -624,8 +574,17 @@ fn coincident_sheets4(r1: [f64; 4], r2: [f64; 4], h: f64) -> [f64; 4] {
         }
         scale_0[i] = q / (3.0 * sum);
     }
-    let (ah, bh) = cel_pairs_wide(kc_h, a_h, b_h);
-    let (a0, _) = cel_pairs_wide(kc_0, a_0, [parked; 4]);
+    // The two moduli of the four nodes in one batch of two groups, each stepped as its own call
+    // would step it (the d = 0 group's second lane is parked, as in a call of its own).
+    let mut kc = [0.0; 8];
+    let (mut first, mut second) = ([parked; 8], [parked; 8]);
+    for i in 0..4 {
+        (kc[i], kc[4 + i]) = (kc_h[i], kc_0[i]);
+        (first[i], first[4 + i]) = (a_h[i], a_0[i]);
+        second[i] = b_h[i];
+    }
+    let [x, y] = cel_wide_groups::<8, 2, 4>(kc, [first, second]);
+    let (ah, bh, a0) = (&x[..4], &y[..4], &x[4..]);
     let mut out = [0.0; 4];
     for i in 0..4 {
         let sum = r1[i] + r2[i];
@@ -657,6 +616,11 @@ fn coincident_sheets4(r1: [f64; 4], r2: [f64; 4], h: f64) -> [f64; 4] {
 /// `U1(h) - U1(0)`, about `eps U1(0) / V`.
 pub fn coil_self_inductance(r_inner: f64, r_outer: f64, height: f64, turns: f64) -> f64 {
     #[cfg(target_arch = "x86_64")]
+    if crate::simd::has_avx512() {
+        // SAFETY: `has_avx512` confirmed AVX-512F.
+        return unsafe { coil_self_inductance_avx512(r_inner, r_outer, height, turns) };
+    }
+    #[cfg(target_arch = "x86_64")]
     if crate::simd::has_avx2() {
         // SAFETY: `has_avx2` confirmed AVX2.
         return unsafe { coil_self_inductance_avx2(r_inner, r_outer, height, turns) };
@@ -671,6 +635,16 @@ pub fn coil_self_inductance(r_inner: f64, r_outer: f64, height: f64, turns: f64)
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn coil_self_inductance_avx2(r_inner: f64, r_outer: f64, height: f64, turns: f64) -> f64 {
+    coil_self_inductance_generic(r_inner, r_outer, height, turns)
+}
+
+/// [`coil_self_inductance`] compiled with AVX-512F (see [`body_force_avx512`]).
+///
+/// # Safety
+/// The CPU must support AVX-512F.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn coil_self_inductance_avx512(r_inner: f64, r_outer: f64, height: f64, turns: f64) -> f64 {
     coil_self_inductance_generic(r_inner, r_outer, height, turns)
 }
 
@@ -783,68 +757,5 @@ pub fn loop_mutual_inductance(a: f64, b: f64, d: f64) -> f64 {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::moments::far_force;
-
-    #[test]
-    fn dipole_far_field() {
-        let (r1, h1, r2, h2) = (0.01, 0.01, 0.007, 0.013);
-        for &z in &[0.5, 1.0, 3.0] {
-            let f = coaxial_cylinders_force(r1, h1, 1.0, r2, h2, 1.0, z);
-            let m1 = core::f64::consts::PI * r1 * r1 * h1 / MU0;
-            let m2 = core::f64::consts::PI * r2 * r2 * h2 / MU0;
-            let dipole = -3.0 * MU0 * m1 * m2 / (2.0 * core::f64::consts::PI * z.powi(4));
-            let size = (r1 + h1) / z;
-            assert!(
-                (f / dipole - 1.0).abs() < 10.0 * size * size,
-                "z={z}: {f} vs {dipole}"
-            );
-        }
-    }
-
-    #[test]
-    fn face_pair_limits() {
-        assert_eq!(face_pair(0.01, 0.02, 0.0), 0.0);
-        let far = face_pair(0.01, 0.02, 1e3);
-        assert!((far / (core::f64::consts::PI * 1e-4) - 1.0).abs() < 1e-9);
-        let eq = face_pair(0.01, 0.01, 1e-3);
-        let near_eq = face_pair(0.01, 0.01 * (1.0 + 1e-13), 1e-3);
-        assert!((eq - near_eq).abs() < 1e-11 * eq.abs());
-        assert_eq!(face_pair(0.01, 0.02, -0.003), -face_pair(0.01, 0.02, 0.003));
-    }
-
-    #[test]
-    fn maxwell_far_limit() {
-        let (a, b, d) = (0.01, 0.02, 10.0);
-        let m = loop_mutual_inductance(a, b, d);
-        let far = MU0 * core::f64::consts::PI * a * a * b * b / (2.0 * d * d * d);
-        assert!((m / far - 1.0).abs() < 1e-5, "{m} {far}");
-    }
-
-    #[test]
-    fn series_matches_the_closed_form_at_moderate_distance() {
-        let a = Body::Magnet(Magnet {
-            r_inner: 0.0,
-            r_outer: 0.01,
-            height: 0.01,
-            z_center: 0.0,
-            polarization: 1.0,
-        });
-        let b = Body::Magnet(Magnet {
-            r_inner: 0.0,
-            r_outer: 0.007,
-            height: 0.013,
-            z_center: 0.0,
-            polarization: 1.0,
-        });
-        for &dz in &[0.04, 0.06, -0.05] {
-            let series = far_force(&a, &b, dz);
-            let closed = coaxial_cylinders_force(0.01, 0.01, 1.0, 0.007, 0.013, 1.0, dz);
-            assert!(
-                (series / closed - 1.0).abs() < 1e-12,
-                "dz={dz}: {series} {closed}"
-            );
-        }
-    }
-}
+#[path = "force_tests.rs"]
+mod tests;

@@ -50,40 +50,44 @@ fn near_forces_grouped<const G: usize, const W: usize>(
     map: [usize; 4],
     out: &mut [f64],
 ) {
-    let parked = Lane::stepped(1.0, 0.0, 0.0);
     for (chunk, values) in pairs.chunks(PAIRS).zip(out.chunks_mut(PAIRS)) {
+        // Every lane's radii and separation (pairs past the end have zero radii), then the
+        // setup of every lane in one loop that vectorizes.
+        let (mut r1s, mut r2s, mut ds) = ([0.0; W], [0.0; W], [0.0; W]);
+        let mut zero = [true; PAIRS];
+        for p in 0..PAIRS {
+            let (r1, r2) = chunk.get(p).copied().unwrap_or((0.0, 0.0));
+            zero[p] = r1 == 0.0 || r2 == 0.0;
+            for (j, &dj) in d.iter().enumerate() {
+                (r1s[p * G + j], r2s[p * G + j], ds[p * G + j]) = (r1, r2, dj);
+            }
+        }
         let mut kc = [1.0; W];
         let mut prefactor = [0.0; W];
+        let parked = Lane::stepped(1.0, 0.0, 0.0);
         let (mut lane_a, mut lane_b) = ([parked; W], [parked; W]);
-        let mut zero = [true; PAIRS];
-        for (p, &(r1, r2)) in chunk.iter().enumerate() {
-            if r1 == 0.0 || r2 == 0.0 {
-                continue;
-            }
-            zero[p] = false;
+        for i in 0..W {
+            let (r1, r2, dj) = (r1s[i], r2s[i], ds[i]);
             let sum = r1 + r2;
             let diff = r1 - r2;
             let diff_sq = diff * diff;
             let sum_sq = sum * sum;
-            for (j, &dj) in d.iter().enumerate() {
-                let i = p * G + j;
-                let d_sq = dj * dj;
-                let d3_sq = sum_sq + d_sq;
-                let d3 = d3_sq.sqrt();
-                let near = (diff_sq + d_sq).sqrt();
-                // Separations of exactly zero give W = 0; they are parked on a harmless modulus.
-                let k = if dj == 0.0 { 1.0 } else { near / d3 };
-                kc[i] = k;
-                prefactor[i] = 4.0 * r1 * r2 * dj / d3;
-                lane_a[i] = Lane::positive(k, 1.0, 0.0, 1.0);
-                // Equal radii: p = ∞ and the second integral vanishes; the lane is parked.
-                let sqrt_p = if diff == 0.0 {
-                    1.0
-                } else {
-                    sum * k / diff.abs()
-                };
-                lane_b[i] = Lane::positive(k, sqrt_p, if diff == 0.0 { 0.0 } else { 1.0 }, 0.0);
-            }
+            let d_sq = dj * dj;
+            let d3_sq = sum_sq + d_sq;
+            let d3 = d3_sq.sqrt();
+            let near = (diff_sq + d_sq).sqrt();
+            // Separations of exactly zero give W = 0; they are parked on a harmless modulus.
+            let k = if dj == 0.0 { 1.0 } else { near / d3 };
+            kc[i] = k;
+            prefactor[i] = 4.0 * r1 * r2 * dj / d3;
+            lane_a[i] = Lane::positive(k, 1.0, 0.0, 1.0);
+            // Equal radii: p = ∞ and the second integral vanishes; the lane is parked.
+            let sqrt_p = if diff == 0.0 {
+                1.0
+            } else {
+                sum * k / diff.abs()
+            };
+            lane_b[i] = Lane::positive(k, sqrt_p, if diff == 0.0 { 0.0 } else { 1.0 }, 0.0);
         }
         let [a, b] = cel_wide_groups::<W, 2, G>(kc, [lane_a, lane_b]);
         for (p, value) in values.iter_mut().enumerate() {
@@ -117,40 +121,39 @@ fn magnet_face_pairs_grouped<const G: usize, const W: usize>(
     d: [f64; G],
     map: [usize; 4],
 ) -> ([[f64; 4]; PAIRS], [[f64; 4]; PAIRS]) {
+    let (mut r1s, mut r2s, mut ds) = ([0.0; W], [0.0; W], [0.0; W]);
+    let mut zero = [true; PAIRS];
+    for (p, &(r1, r2)) in radii.iter().enumerate() {
+        zero[p] = r1 == 0.0 || r2 == 0.0;
+        for (j, &dj) in d.iter().enumerate() {
+            (r1s[p * G + j], r2s[p * G + j], ds[p * G + j]) = (r1, r2, dj);
+        }
+    }
     let parked = Lane::stepped(1.0, 0.0, 0.0);
     let mut kc = [1.0; W];
     let mut over_d3 = [0.0; W];
     let mut singular = [false; W];
-    let mut q_of = [0.0; PAIRS];
-    let mut zero = [true; PAIRS];
     let (mut a, mut b, mut c) = ([parked; W], [parked; W], [parked; W]);
-    for (p, &(r1, r2)) in radii.iter().enumerate() {
-        if r1 == 0.0 || r2 == 0.0 {
-            continue;
-        }
-        zero[p] = false;
+    for i in 0..W {
+        let (r1, r2, dj) = (r1s[i], r2s[i], ds[i]);
         let sum = r1 + r2;
         let diff = r1 - r2;
         let q = 4.0 * r1 * r2;
-        q_of[p] = q;
-        for (j, &dj) in d.iter().enumerate() {
-            let i = p * G + j;
-            let d_sq = dj * dj;
-            let d3_sq = sum * sum + d_sq;
-            let near = (diff * diff + d_sq).sqrt();
-            singular[i] = near == 0.0;
-            let inv_d3 = 1.0 / d3_sq.sqrt();
-            let k = if singular[i] { 1.0 } else { near * inv_d3 };
-            kc[i] = k;
-            over_d3[i] = inv_d3;
-            a[i] = Lane::positive(k, 1.0, 0.0, 1.0);
-            if diff != 0.0 {
-                b[i] = Lane::positive(k, sum * k / diff.abs(), 1.0, 0.0);
-            }
-            // cel(kc, 1, 1, -1) after its first step: cc = 0, ss = -2 (1 - kc), 1 - kc = m/(1 + kc).
-            let one_minus_kc = q * inv_d3 * inv_d3 / (1.0 + k);
-            c[i] = Lane::stepped(1.0 + k, 0.0, -2.0 * one_minus_kc);
+        let d_sq = dj * dj;
+        let d3_sq = sum * sum + d_sq;
+        let near = (diff * diff + d_sq).sqrt();
+        singular[i] = near == 0.0;
+        let inv_d3 = 1.0 / d3_sq.sqrt();
+        let k = if singular[i] { 1.0 } else { near * inv_d3 };
+        kc[i] = k;
+        over_d3[i] = inv_d3;
+        a[i] = Lane::positive(k, 1.0, 0.0, 1.0);
+        if diff != 0.0 {
+            b[i] = Lane::positive(k, sum * k / diff.abs(), 1.0, 0.0);
         }
+        // cel(kc, 1, 1, -1) after its first step: cc = 0, ss = -2 (1 - kc), 1 - kc = m/(1 + kc).
+        let one_minus_kc = q * inv_d3 * inv_d3 / (1.0 + k);
+        c[i] = Lane::stepped(1.0 + k, 0.0, -2.0 * one_minus_kc);
     }
     let [ia, ib, ic] = cel_wide_groups::<W, 3, G>(kc, [a, b, c]);
     let (mut w, mut slope) = ([[0.0; 4]; PAIRS], [[0.0; 4]; PAIRS]);
@@ -158,7 +161,8 @@ fn magnet_face_pairs_grouped<const G: usize, const W: usize>(
         if zero[p] {
             continue;
         }
-        let q = q_of[p];
+        let (r1, r2) = radii[p];
+        let q = 4.0 * r1 * r2;
         for (s, &j) in map.iter().enumerate() {
             let i = p * G + j;
             if singular[i] {
@@ -177,7 +181,55 @@ fn magnet_face_pairs_grouped<const G: usize, const W: usize>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::force::{face_pairs_with_slopes4, near_cylinders_force};
+    use crate::elliptic::cel_wide;
+    use crate::force::near_cylinders_force;
+
+    /// [`crate::force::face_pair`] and its derivative [`crate::force::face_pair_derivative`] at four separations of one radius
+    /// pair: the three integrals of each modulus (the two of `W` and Maxwell's `cel(kc, 1, 1, -1)`,
+    /// whose first step is done from the geometry) share one iteration. The pair-by-pair form
+    /// the kernel had before the batches, which these tests compare the batch with.
+    fn face_pairs_with_slopes4(r1: f64, r2: f64, d: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+        if r1 == 0.0 || r2 == 0.0 {
+            return ([0.0; 4], [0.0; 4]);
+        }
+        let sum = r1 + r2;
+        let diff = r1 - r2;
+        let q = 4.0 * r1 * r2;
+        let parked = Lane::stepped(1.0, 0.0, 0.0);
+        let mut kc = [1.0; 4];
+        let mut over_d3 = [0.0; 4];
+        let mut singular = [false; 4];
+        let (mut a, mut b, mut c) = ([parked; 4], [parked; 4], [parked; 4]);
+        for i in 0..4 {
+            let d_sq = d[i] * d[i];
+            let d3_sq = sum * sum + d_sq;
+            let near = (diff * diff + d_sq).sqrt();
+            singular[i] = near == 0.0;
+            let inv_d3 = 1.0 / d3_sq.sqrt();
+            let k = if singular[i] { 1.0 } else { near * inv_d3 };
+            kc[i] = k;
+            over_d3[i] = inv_d3;
+            a[i] = Lane::positive(k, 1.0, 0.0, 1.0);
+            if diff != 0.0 {
+                b[i] = Lane::positive(k, sum * k / diff.abs(), 1.0, 0.0);
+            }
+            // cel(kc, 1, 1, -1) after its first step: cc = 0, ss = -2 (1 - kc), 1 - kc = m/(1 + kc).
+            let one_minus_kc = q * inv_d3 * inv_d3 / (1.0 + k);
+            c[i] = Lane::stepped(1.0 + k, 0.0, -2.0 * one_minus_kc);
+        }
+        let [ia, ib, ic] = cel_wide(kc, [a, b, c]);
+        let (mut w, mut slope) = ([0.0; 4], [0.0; 4]);
+        for i in 0..4 {
+            if singular[i] {
+                // Touching equal-radius faces: W = 0, W' = +∞ (W ~ d ln d).
+                slope[i] = f64::INFINITY;
+                continue;
+            }
+            w[i] = q * d[i] * over_d3[i] * (ia[i] - ib[i]);
+            slope[i] = -q * over_d3[i] * ic[i];
+        }
+        (w, slope)
+    }
 
     /// A small deterministic generator (the test needs spread, not statistics).
     fn uniform(state: &mut u64) -> f64 {

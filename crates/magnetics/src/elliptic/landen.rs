@@ -250,7 +250,7 @@ pub(crate) fn cel_wide_groups<const W: usize, const L: usize, const G: usize>(
             let gap = g[i] - k[i];
             own[i] = gap * gap > DELTA_MAX * em[i] * em[i];
         }
-        let mut active = [false; W];
+        let mut active = [0u64; W];
         let mut any = false;
         for j in 0..W / G {
             let mut pending = false;
@@ -258,7 +258,7 @@ pub(crate) fn cel_wide_groups<const W: usize, const L: usize, const G: usize>(
                 pending |= own[j * G + m];
             }
             for m in 0..G {
-                active[j * G + m] = pending;
+                active[j * G + m] = if pending { u64::MAX } else { 0 };
             }
             any |= pending;
         }
@@ -266,7 +266,10 @@ pub(crate) fn cel_wide_groups<const W: usize, const L: usize, const G: usize>(
             break;
         }
         for i in 0..W {
+            // A bitwise select (exact, and it keeps the loop vectorized on every path).
             let on = active[i];
+            let keep =
+                |next: f64, now: f64| f64::from_bits((next.to_bits() & on) | (now.to_bits() & !on));
             let k_next = 2.0 * kk[i].sqrt();
             let kk_next = k_next * em[i];
             let mut product = 1.0;
@@ -288,16 +291,16 @@ pub(crate) fn cel_wide_groups<const W: usize, const L: usize, const G: usize>(
                 let gl = kk_next * reciprocal[l];
                 let s_next = 2.0 * (ss[l][i] + f * gl);
                 let p_next = pp[l][i] + gl;
-                cc[l][i] = if on { c_next } else { cc[l][i] };
-                ss[l][i] = if on { s_next } else { ss[l][i] };
-                pp[l][i] = if on { p_next } else { pp[l][i] };
+                cc[l][i] = keep(c_next, cc[l][i]);
+                ss[l][i] = keep(s_next, ss[l][i]);
+                pp[l][i] = keep(p_next, pp[l][i]);
             }
             let g_next = em[i];
             let em_next = em[i] + k_next;
-            k[i] = if on { k_next } else { k[i] };
-            kk[i] = if on { kk_next } else { kk[i] };
-            g[i] = if on { g_next } else { g[i] };
-            em[i] = if on { em_next } else { em[i] };
+            k[i] = keep(k_next, k[i]);
+            kk[i] = keep(kk_next, kk[i]);
+            g[i] = keep(g_next, g[i]);
+            em[i] = keep(em_next, em[i]);
         }
     }
     let mut out = [[0.0; W]; L];
