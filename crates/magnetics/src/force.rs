@@ -166,11 +166,8 @@ pub(crate) fn near_cylinders_force(r1: f64, h1: f64, r2: f64, h2: f64, dz: f64) 
 /// spring's stiffness is its negative. Coils are not accepted (their force is linear in current
 /// and follows from [`body_force`]).
 pub fn magnet_pair_force_and_slope(lower: &Magnet, upper: &Magnet) -> (f64, f64) {
-    #[cfg(target_arch = "x86_64")]
-    if crate::simd::has_avx512() {
-        // SAFETY: `has_avx512` confirmed AVX-512F.
-        return unsafe { magnet_pair_avx512(lower, upper) };
-    }
+    // The AVX-512 path runs the AVX2 build here too: the pair's twelve moduli fill three 256-bit
+    // vectors exactly, and one and a half 512-bit ones ran slower (the same bits either way).
     #[cfg(target_arch = "x86_64")]
     if crate::simd::has_avx2() {
         // SAFETY: `has_avx2` confirmed AVX2.
@@ -186,16 +183,6 @@ pub fn magnet_pair_force_and_slope(lower: &Magnet, upper: &Magnet) -> (f64, f64)
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 unsafe fn magnet_pair_avx2(lower: &Magnet, upper: &Magnet) -> (f64, f64) {
-    magnet_pair_generic(lower, upper)
-}
-
-/// [`magnet_pair_force_and_slope`] compiled with AVX-512F (see [`body_force_avx512`]).
-///
-/// # Safety
-/// The CPU must support AVX-512F.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-unsafe fn magnet_pair_avx512(lower: &Magnet, upper: &Magnet) -> (f64, f64) {
     magnet_pair_generic(lower, upper)
 }
 
@@ -529,17 +516,24 @@ pub fn face_pair_potential(r1: f64, r2: f64, d: f64) -> f64 {
     q / (3.0 * d3) * value
 }
 
-/// `V = U1(h) - U1(0)` of [`face_pair_potential`] for four radius pairs at once (all moduli
-/// iterated together, as [`face_pairs4`] does for `W`).
+/// `V = U1(h) - U1(0)` of [`face_pair_potential`] for `N` radius pairs at once, `N` a multiple
+/// of four, `W = 2 N`: each block of four nodes is two groups of moduli (at `d = h` and at
+/// `d = 0`) that step as a call of their own for the block would step them, so the values are
+/// the same to the bit whatever `N` (all moduli iterated together, as [`face_pairs4`] does for
+/// `W`).
 #[inline(always)]
-fn coincident_sheets4(r1: [f64; 4], r2: [f64; 4], h: f64) -> [f64; 4] {
+fn coincident_sheets<const N: usize, const W: usize>(
+    r1: [f64; N],
+    r2: [f64; N],
+    h: f64,
+) -> [f64; N] {
     let a2 = h * h;
     let parked = Lane::stepped(1.0, 0.0, 0.0);
-    let (mut kc_h, mut kc_0) = ([1.0; 4], [1.0; 4]);
-    let (mut a_h, mut b_h, mut a_0) = ([parked; 4], [parked; 4], [parked; 4]);
+    let (mut kc_h, mut kc_0) = ([1.0; N], [1.0; N]);
+    let (mut a_h, mut b_h, mut a_0) = ([parked; N], [parked; N], [parked; N]);
     let (mut scale_h, mut scale_0, mut use_b, mut special) =
-        ([0.0; 4], [0.0; 4], [0.0; 4], [f64::NAN; 4]);
-    for i in 0..4 {
+        ([0.0; N], [0.0; N], [0.0; N], [f64::NAN; N]);
+    for i in 0..N {
         let sum = r1[i] + r2[i];
         let diff = r1[i] - r2[i];
         let q = 4.0 * r1[i] * r2[i];
@@ -574,24 +568,25 @@ fn coincident_sheets4(r1: [f64; 4], r2: [f64; 4], h: f64) -> [f64; 4] {
         }
         scale_0[i] = q / (3.0 * sum);
     }
-    // The two moduli of the four nodes in one batch of two groups, each stepped as its own call
-    // would step it (the d = 0 group's second lane is parked, as in a call of its own).
-    let mut kc = [0.0; 8];
-    let (mut first, mut second) = ([parked; 8], [parked; 8]);
-    for i in 0..4 {
-        (kc[i], kc[4 + i]) = (kc_h[i], kc_0[i]);
-        (first[i], first[4 + i]) = (a_h[i], a_0[i]);
-        second[i] = b_h[i];
+    // Node i of block b = i / 4 has its d = h modulus in lane 8b + i % 4 and its d = 0 one four
+    // lanes later (the d = 0 group's second lane is parked, as in a call of its own).
+    let lane = |i: usize| 8 * (i / 4) + i % 4;
+    let mut kc = [0.0; W];
+    let (mut first, mut second) = ([parked; W], [parked; W]);
+    for i in 0..N {
+        (kc[lane(i)], kc[lane(i) + 4]) = (kc_h[i], kc_0[i]);
+        (first[lane(i)], first[lane(i) + 4]) = (a_h[i], a_0[i]);
+        second[lane(i)] = b_h[i];
     }
-    let [x, y] = cel_wide_groups::<8, 2, 4>(kc, [first, second]);
-    let (ah, bh, a0) = (&x[..4], &y[..4], &x[4..]);
-    let mut out = [0.0; 4];
-    for i in 0..4 {
+    let [x, y] = cel_wide_groups::<W, 2, 4>(kc, [first, second]);
+    let mut out = [0.0; N];
+    for i in 0..N {
+        let (ah, bh, a0) = (x[lane(i)], y[lane(i)], x[lane(i) + 4]);
         let sum = r1[i] + r2[i];
         let d3_sq = sum * sum + a2;
-        let u_h = scale_h[i] * (d3_sq * ah[i] - use_b[i] * bh[i]);
+        let u_h = scale_h[i] * (d3_sq * ah - use_b[i] * bh);
         let u_0 = if special[i].is_nan() {
-            scale_0[i] * sum * sum * a0[i]
+            scale_0[i] * sum * sum * a0
         } else {
             special[i]
         };
@@ -685,9 +680,11 @@ fn coil_self_inductance_generic(r_inner: f64, r_outer: f64, height: f64, turns: 
         crate::quadrature::shared_rule(n_u),
         crate::quadrature::shared_rule(n_s),
     );
-    // Every node (offset u, position s, weight) is gathered and evaluated four at a time.
+    // Every node (offset u, position s, weight) is gathered and evaluated eight at a time, and
+    // summed four by four (the order the four-node blocks always had).
+    let block = |weight: &[f64], values: &[f64]| (0..4).map(|i| weight[i] * values[i]).sum::<f64>();
     let mut total = 0.0;
-    let (mut outer, mut inner, mut weight) = ([0.0; 4], [0.0; 4], [0.0; 4]);
+    let (mut outer, mut inner, mut weight) = ([0.0; 8], [0.0; 8], [0.0; 8]);
     let mut filled = 0;
     for (t, wt) in rule_u.on_interval(0.0, 1.0) {
         let u = width * t * t * t;
@@ -704,20 +701,32 @@ fn coil_self_inductance_generic(r_inner: f64, r_outer: f64, height: f64, turns: 
             inner[filled] = s;
             weight[filled] = du * along * wtau;
             filled += 1;
-            if filled == 4 {
-                let values = coincident_sheets4(outer, inner, height);
-                total += (0..4).map(|i| weight[i] * values[i]).sum::<f64>();
+            if filled == 8 {
+                let values = coincident_sheets::<8, 16>(outer, inner, height);
+                total += block(&weight[..4], &values[..4]);
+                total += block(&weight[4..], &values[4..]);
                 filled = 0;
             }
         }
     }
     if filled > 0 {
-        // Pad with copies of the first node at zero weight.
-        for i in filled..4 {
-            (outer[i], inner[i], weight[i]) = (outer[0], inner[0], 0.0);
+        // Pad the last block of four with copies of its first node at zero weight.
+        let start = if filled > 4 { 4 } else { 0 };
+        for i in filled..start + 4 {
+            (outer[i], inner[i], weight[i]) = (outer[start], inner[start], 0.0);
         }
-        let values = coincident_sheets4(outer, inner, height);
-        total += (0..4).map(|i| weight[i] * values[i]).sum::<f64>();
+        if filled > 4 {
+            let values = coincident_sheets::<8, 16>(outer, inner, height);
+            total += block(&weight[..4], &values[..4]);
+            total += block(&weight[4..], &values[4..]);
+        } else {
+            let (o, n) = (
+                [outer[0], outer[1], outer[2], outer[3]],
+                [inner[0], inner[1], inner[2], inner[3]],
+            );
+            let values = coincident_sheets::<4, 8>(o, n, height);
+            total += block(&weight[..4], &values);
+        }
     }
     scale * 2.0 * total / (width * width)
 }

@@ -3,7 +3,7 @@
 //! A body pair's force is a sum over radius pairs (sheets of a coil's radial rule, cylinders of
 //! a ring) of the four-face-pair function of [`crate::force`]; each radius pair is one group of
 //! moduli (its face separations) that the Landen iteration runs to the group's own convergence.
-//! Here [`PAIRS`] radius pairs share one batch of [`cel_wide_groups`], which steps every group
+//! Here several radius pairs share one batch of [`cel_wide_groups`], which steps every group
 //! exactly as its own call would, so every value is the same to the bit as the pair-by-pair
 //! kernel's (and so on every SIMD path): the batch only fills wider vectors. Two bodies of equal
 //! height have two equal face separations (`dz ± 0`); their face pair is evaluated once and
@@ -12,7 +12,7 @@
 use crate::elliptic::{cel_wide_groups, Lane};
 use crate::MU0;
 
-/// Radius pairs per batch (12 moduli for bodies of equal height, 16 otherwise).
+/// Radius pairs per batch of a ring-magnet pair (its four radius pairs).
 pub(crate) const PAIRS: usize = 4;
 
 /// The four face separations of two bodies of heights `h1`, `h2` whose centres are `dz` apart,
@@ -38,24 +38,26 @@ fn deduplicated(d: [f64; 4]) -> Option<[f64; 3]> {
 pub(crate) fn near_forces(pairs: &[(f64, f64)], h1: f64, h2: f64, dz: f64, out: &mut [f64]) {
     let d = separations(h1, h2, dz);
     match deduplicated(d) {
-        Some(unique) => near_forces_grouped::<3, 12>(pairs, unique, [0, 0, 1, 2], out),
-        None => near_forces_grouped::<4, 16>(pairs, d, [0, 1, 2, 3], out),
+        // Eight radius pairs of three moduli, or four of four: a multiple of eight lanes, which
+        // the AVX-512 build fills without a partial vector (twelve lanes ran at half speed).
+        Some(unique) => near_forces_grouped::<3, 24, 8>(pairs, unique, [0, 0, 1, 2], out),
+        None => near_forces_grouped::<4, 16, 4>(pairs, d, [0, 1, 2, 3], out),
     }
 }
 
 #[inline(always)]
-fn near_forces_grouped<const G: usize, const W: usize>(
+fn near_forces_grouped<const G: usize, const W: usize, const P: usize>(
     pairs: &[(f64, f64)],
     d: [f64; G],
     map: [usize; 4],
     out: &mut [f64],
 ) {
-    for (chunk, values) in pairs.chunks(PAIRS).zip(out.chunks_mut(PAIRS)) {
+    for (chunk, values) in pairs.chunks(P).zip(out.chunks_mut(P)) {
         // Every lane's radii and separation (pairs past the end have zero radii), then the
         // setup of every lane in one loop that vectorizes.
         let (mut r1s, mut r2s, mut ds) = ([0.0; W], [0.0; W], [0.0; W]);
-        let mut zero = [true; PAIRS];
-        for p in 0..PAIRS {
+        let mut zero = [true; P];
+        for p in 0..P {
             let (r1, r2) = chunk.get(p).copied().unwrap_or((0.0, 0.0));
             zero[p] = r1 == 0.0 || r2 == 0.0;
             for (j, &dj) in d.iter().enumerate() {
