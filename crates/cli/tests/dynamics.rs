@@ -423,6 +423,25 @@ fn isolator_bad_inputs() {
         &["--controller pid", "not defined for acceleration"],
     );
     sweep(
+        &["--case", "force", "--controller", "smc-bl", "--phi-bl", "0"],
+        &["unstable gains", "--phi-bl 0", "phi_bl"],
+    );
+    sweep(
+        &[
+            "--case",
+            "force",
+            "--controller",
+            "smc-st",
+            "--beta-st",
+            "-1",
+        ],
+        &["unstable gains", "--beta-st -1"],
+    );
+    sweep(
+        &["--controller", "smc-st"],
+        &["--controller smc-st", "not defined for acceleration"],
+    );
+    sweep(
         &["--load-kg", "500"],
         &["--load-kg 500", "no static equilibrium"],
     );

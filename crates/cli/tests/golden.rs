@@ -7,13 +7,35 @@
 //! one with exactly those columns taken out. A line may also declare `add=C,D` (after `drop=...`,
 //! separated by a space): columns a later version writes that the old one did not (they are
 //! taken out of the new output before the comparison, and the new spec hash must be the hash
-//! of the new spec). A line that declares `| superset` is a command
+//! of the new spec; a column description that only grew, naming choices added since, counts as
+//! the old one). A line that declares `| superset` is a command
 //! whose output gained columns (`hevis optimize` now writes every column of its model): every
 //! old column must be there with the same cells (numbers compared as numbers, so `0` and `0.0`
 //! agree), and every old metadata entry but the command line and spec, which name the new
 //! columns, must be unchanged.
 
 use sha2::{Digest, Sha256};
+
+/// A column's description may grow (a choice column naming the choices added since, such as
+/// the isolator's `smc-bl` and `smc-st`): where the new description starts with the old one,
+/// the new schema takes the old text before the comparison.
+fn extended_descriptions_as_old(old: &serde_json::Value, new: &mut serde_json::Value) {
+    let (Some(old), Some(serde_json::Value::Object(new))) =
+        (old.get("properties"), new.get_mut("properties"))
+    else {
+        return;
+    };
+    for (name, property) in new.iter_mut() {
+        let was = old.get(name).and_then(|p| p.get("description")).cloned();
+        if let (Some(serde_json::Value::String(was)), Some(serde_json::Value::String(now))) =
+            (was, property.get_mut("description"))
+        {
+            if now.starts_with(was.as_str()) {
+                *now = was;
+            }
+        }
+    }
+}
 use std::collections::BTreeMap;
 use std::os::unix::process::CommandExt;
 use std::path::{Path, PathBuf};
@@ -396,12 +418,9 @@ fn compare_mcap(file: &str, old: &[u8], new: &[u8], dropped: &[String], added: &
             }
             value
         };
-        assert_eq!(
-            schema(&o.2, dropped),
-            schema(&n.2, added),
-            "{file}: schema of {}",
-            o.0
-        );
+        let (old_schema, mut new_schema) = (schema(&o.2, dropped), schema(&n.2, added));
+        extended_descriptions_as_old(&old_schema, &mut new_schema);
+        assert_eq!(old_schema, new_schema, "{file}: schema of {}", o.0);
     }
     assert_eq!(old.messages.len(), new.messages.len(), "{file}: messages");
     for (k, (o, n)) in old.messages.iter().zip(&new.messages).enumerate() {

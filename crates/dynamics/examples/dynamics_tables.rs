@@ -83,6 +83,8 @@ fn harmonic_table(tank: bool) -> Result<(), Box<dyn Error>> {
                 ControllerKind::Pid,
                 ControllerKind::Smc,
                 ControllerKind::Fl,
+                ControllerKind::SmcBl,
+                ControllerKind::SmcSt,
             ][..],
         ),
     ] {
@@ -141,6 +143,8 @@ fn random_table(tank: bool) -> Result<(), Box<dyn Error>> {
                 ControllerKind::Off,
                 ControllerKind::Smc,
                 ControllerKind::Fl,
+                ControllerKind::SmcBl,
+                ControllerKind::SmcSt,
                 ControllerKind::Pid,
             ][..],
         ),

@@ -39,7 +39,7 @@ pub struct IsolatorInputs {
     /// accel: T_a, load mass on a moving base (figure 1.5a); force: T_f, top locked to a fixture (figure 1.5b)
     #[input(default = IsolatorParams::default().case)]
     pub case: Case,
-    /// off; accel: pi (eq 5.28), smc (eqs 5.29-5.30); force: pid (eq 5.32), smc (eqs 5.33-5.34), fl (eqs 5.35-5.37)
+    /// off; accel: pi (eq 5.28), smc (eqs 5.29-5.30); force: pid (eq 5.32), smc (eqs 5.33-5.34), fl (eqs 5.35-5.37), smc-bl (boundary layer), smc-st (super-twisting)
     #[input(default = "off")]
     pub controller: ControllerKind,
     /// harmonic: settled first-harmonic ratio at freq_hz; random: RMS ratio under band-limited random base motion
@@ -235,6 +235,18 @@ pub struct IsolatorInputs {
     /// smc force: r4 (V)
     #[input(default = Gains::default().r4)]
     pub r4: f64,
+    /// smc-bl: switching amplitude k (V) outside the boundary layer; surface constant lambda
+    #[input(default = Gains::default().k_bl)]
+    pub k_bl: f64,
+    /// smc-bl: boundary-layer width phi (N); inside it the law is a PI of gain k/phi
+    #[input(default = Gains::default().phi_bl)]
+    pub phi_bl: f64,
+    /// smc-st: super-twisting alpha (V / sqrt(N s)) on sigma = int e dt
+    #[input(default = Gains::default().alpha_st)]
+    pub alpha_st: f64,
+    /// smc-st: super-twisting beta (V/s)
+    #[input(default = Gains::default().beta_st)]
+    pub beta_st: f64,
     /// harmonic: relative change of the first harmonic a settled run allows
     #[input(
         default = HarmonicRunOptions::default().settle_tolerance,
@@ -365,6 +377,10 @@ impl IsolatorInputs {
             lambda: self.lambda,
             r3: self.r3,
             r4: self.r4,
+            k_bl: self.k_bl,
+            phi_bl: self.phi_bl,
+            alpha_st: self.alpha_st,
+            beta_st: self.beta_st,
         };
         Ok(IsolatorPoint {
             params,
@@ -464,6 +480,14 @@ fn gain_flags(kind: ControllerKind, case: Case, f: &IsolatorInputsFlags) -> Stri
         (ControllerKind::Smc, Case::Force) => {
             vec![("--lambda", f.lambda), ("--r3", f.r3), ("--r4", f.r4)]
         }
+        (ControllerKind::SmcBl, _) => {
+            vec![
+                ("--lambda", f.lambda),
+                ("--k-bl", f.k_bl),
+                ("--phi-bl", f.phi_bl),
+            ]
+        }
+        (ControllerKind::SmcSt, _) => vec![("--alpha-st", f.alpha_st), ("--beta-st", f.beta_st)],
         (ControllerKind::Pid, _) | (ControllerKind::Fl, _) => {
             vec![("--kp-f", f.kp_f), ("--ki-f", f.ki_f), ("--kd-f", f.kd_f)]
         }
@@ -631,7 +655,7 @@ mod tests {
     #[test]
     fn the_table_is_consistent_and_its_defaults_are_the_librarys() {
         hevis_model::validate(hevis_model::model(IsolatorStudy).as_ref()).unwrap();
-        assert_eq!(IsolatorInputs::LEN, 52);
+        assert_eq!(IsolatorInputs::LEN, 56);
         assert_eq!(IsolatorOutputs::TABLE.len(), 13);
         let row = hevis_model::default_row(IsolatorInputs::table()).expect("constant defaults");
         let x = IsolatorInputs::from_row(&row);

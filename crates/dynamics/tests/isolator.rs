@@ -3,7 +3,9 @@
 //! in both cases, n = 3 stacks, the random RMS ratio, and the sampled loop's stability against
 //! its hand-derived eigenvalues.
 
-use hevis_dynamics::controller::{Amplifier, ControllerKind, ForcePid, Gains, Measurement};
+use hevis_dynamics::controller::{
+    Amplifier, ControllerKind, ForceBoundaryLayer, ForcePid, Gains, Measurement,
+};
 use hevis_dynamics::excitation::{HarmonicBase, RandomBase};
 use hevis_dynamics::friction::Friction;
 use hevis_dynamics::isolator::{HarmonicRunOptions, Isolator, IsolatorParams};
@@ -582,4 +584,80 @@ fn every_configuration_runs_or_fails_with_a_typed_error() {
             }
         }
     }
+}
+
+#[test]
+fn continuous_sliding_modes_remove_at_least_60_percent_of_t_f_at_the_passive_resonance() {
+    // The default isolator's passive T_a peaks at 4.80 Hz (docs/dynamics.md); T_f is taken
+    // there. The printed twisting law chatters at the sample rate and removes about 40 %; the
+    // boundary layer and the super-twisting algorithm are continuous and remove far more.
+    let iso = Isolator::new(IsolatorParams {
+        case: Case::Force,
+        ..Default::default()
+    })
+    .expect("isolator");
+    let ex = HarmonicBase::new(0.5e-3, 4.8).expect("stroke");
+    let opts = HarmonicRunOptions::default();
+    let off = iso.harmonic_response(None, ex, &opts).expect("off");
+    let reduction = |kind: ControllerKind| {
+        let c = iso
+            .controller(kind, &Gains::default())
+            .expect("builds")
+            .expect("on");
+        check_controller(&iso, c.as_dyn()).expect("default gains are stable");
+        let on = iso
+            .harmonic_response(Some(c.as_dyn()), ex, &opts)
+            .expect("on");
+        1.0 - on.transmissibility / off.transmissibility
+    };
+    let printed = reduction(ControllerKind::Smc);
+    let layer = reduction(ControllerKind::SmcBl);
+    let super_twisting = reduction(ControllerKind::SmcSt);
+    assert!(printed < 0.6, "printed twisting {printed}");
+    assert!(layer >= 0.6, "boundary layer {layer}");
+    assert!(super_twisting >= 0.6, "super-twisting {super_twisting}");
+}
+
+#[test]
+fn boundary_layer_never_leaving_its_layer_is_the_pi_of_gain_k_over_phi() {
+    // Inside the layer V = -(k/phi)(e + lambda int e dt): eq 5.32's PID with k_P = k/phi,
+    // k_I = lambda k/phi, k_D = 0. A layer far wider than any force error keeps it there.
+    let iso = Isolator::new(IsolatorParams {
+        case: Case::Force,
+        ..Default::default()
+    })
+    .expect("isolator");
+    let (kp, lambda, width) = (1e-3, 2000.0, 1e9);
+    let layer = ForceBoundaryLayer {
+        lambda,
+        gain: kp * width,
+        width,
+    };
+    let pi = ForcePid {
+        kp,
+        ki: lambda * kp,
+        kd: 0.0,
+    };
+    let a = closed_loop_stability(&iso, &layer).expect("analysis");
+    let b = closed_loop_stability(&iso, &pi).expect("analysis");
+    assert!(
+        (a.spectral_radius - b.spectral_radius).abs() < 1e-9,
+        "{} against {}",
+        a.spectral_radius,
+        b.spectral_radius
+    );
+    let ex = HarmonicBase::new(0.5e-3, 7.0).expect("stroke");
+    let opts = HarmonicRunOptions::default();
+    let t_layer = iso
+        .harmonic_response(Some(&layer), ex, &opts)
+        .expect("layer")
+        .transmissibility;
+    let t_pi = iso
+        .harmonic_response(Some(&pi), ex, &opts)
+        .expect("pi")
+        .transmissibility;
+    assert!(
+        (t_layer - t_pi).abs() < 1e-9 * t_pi,
+        "{t_layer} against {t_pi}"
+    );
 }

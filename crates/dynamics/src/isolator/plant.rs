@@ -7,7 +7,8 @@ use super::params::IsolatorParams;
 use crate::air_spring::AirSpring;
 use crate::controller::{
     AccelerationPi, AccelerationTwisting, AnyController, Case, Controller, ControllerKind,
-    FeedbackLinearization, ForcePid, ForceTwisting, Gains, Measurement,
+    FeedbackLinearization, ForceBoundaryLayer, ForcePid, ForceSuperTwisting, ForceTwisting, Gains,
+    Measurement,
 };
 use crate::error::{finite, non_negative, positive, DynamicsError};
 use crate::stack_force::CurveFit;
@@ -399,7 +400,7 @@ impl Isolator {
         if !kind.fits(case) {
             let hint = match case {
                 Case::Acceleration => "off, pi or smc",
-                Case::Force => "off, pid, smc or fl",
+                Case::Force => "off, pid, smc, fl, smc-bl or smc-st",
             };
             return Err(DynamicsError::Inconsistent(format!(
                 "controller {} is not defined for {} transmissibility (use {hint})",
@@ -430,6 +431,19 @@ impl Isolator {
                 r3: gains.r3,
                 r4: gains.r4,
             })),
+            (ControllerKind::SmcBl, _) => {
+                Some(AnyController::ForceBoundaryLayer(ForceBoundaryLayer {
+                    lambda: gains.lambda,
+                    gain: gains.k_bl,
+                    width: gains.phi_bl,
+                }))
+            }
+            (ControllerKind::SmcSt, _) => {
+                Some(AnyController::ForceSuperTwisting(ForceSuperTwisting {
+                    alpha: gains.alpha_st,
+                    beta: gains.beta_st,
+                }))
+            }
             (ControllerKind::Pid, _) => Some(AnyController::Pid(pid)),
             (ControllerKind::Fl, _) => Some(AnyController::Fl(FeedbackLinearization {
                 pid,
