@@ -163,7 +163,7 @@ fn solve(a: &mut [C64], b: &mut [C64], n: usize) -> Option<()> {
 
 /// The mesh matrix `C` (coils × meshes) and the load-branch matrix `B` (loads × meshes) of a
 /// connection (see the module documentation).
-fn meshes(connection: Connection, coils: usize) -> (usize, Vec<f64>, usize, Vec<f64>) {
+pub(super) fn meshes(connection: Connection, coils: usize) -> (usize, Vec<f64>, usize, Vec<f64>) {
     const P: [[f64; 2]; 3] = [[1.0, 0.0], [-1.0, 1.0], [0.0, -1.0]];
     match connection {
         Connection::Standard => {

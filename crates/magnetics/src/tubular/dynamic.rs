@@ -54,7 +54,7 @@ impl Default for DynamicOptions {
 }
 
 impl DynamicOptions {
-    fn validate(&self) -> Result<(), DamperError> {
+    pub(super) fn validate(&self) -> Result<(), DamperError> {
         if self.steps_per_cycle < 16 || self.steps_per_cycle % 4 != 0 {
             return Err(DamperError::Count {
                 name: "steps per cycle (a multiple of 4)",
@@ -78,15 +78,15 @@ impl DynamicOptions {
 /// Reusable buffers for [`simulate`]; keep one per thread to avoid allocating per point.
 #[derive(Debug, Clone, Default)]
 pub struct Workspace {
-    table: Vec<f64>,
-    cosine: Vec<f64>,
-    force: Vec<f64>,
-    states: Vec<f64>,
+    pub(super) table: Vec<f64>,
+    pub(super) cosine: Vec<f64>,
+    pub(super) force: Vec<f64>,
+    pub(super) states: Vec<f64>,
 }
 
 /// FOH exponential step coefficients `(a, c1, c0)` for `z = h / tau_e` (`z = inf` for `L = 0`).
 #[inline]
-fn foh_coefficients(z: f64) -> (f64, f64, f64) {
+pub(super) fn foh_coefficients(z: f64) -> (f64, f64, f64) {
     if z.is_infinite() {
         return (0.0, 1.0, 0.0);
     }
@@ -206,7 +206,7 @@ fn prepare<'a>(
 
 /// Row of the half-cycle table holding step `n`'s position.
 #[inline]
-fn table_row(n: usize, steps: usize) -> usize {
+pub(super) fn table_row(n: usize, steps: usize) -> usize {
     let quarter = steps / 4;
     if n <= quarter {
         n + quarter
@@ -311,16 +311,10 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
     // Refine every local maximum of |F| within PEAK_CANDIDATE_BAND of the largest sample: the
     // force can have near-equal peaks, and the true largest may fall between samples.
     let mut force_max = f_max;
-    for n in 0..steps {
-        let here = ws.force[n].abs();
-        let before = ws.force[(n + steps - 1) % steps].abs();
-        let after = ws.force[(n + 1) % steps].abs();
-        if here >= before && here >= after && here >= (1.0 - PEAK_CANDIDATE_BAND) * f_max {
-            let start = (n + steps - 1) % steps;
-            let mut state = [0.0; MAX_CHANNELS];
-            state[..m].copy_from_slice(&ws.states[start * m..(start + 1) * m]);
-            force_max = force_max.max(refine_peak(p, &ch, &state, n, h));
-        }
+    for start in refine_candidates(&ws.force, f_max) {
+        let mut state = [0.0; MAX_CHANNELS];
+        state[..m].copy_from_slice(&ws.states[start * m..(start + 1) * m]);
+        force_max = force_max.max(refine_peak(p, &ch, &state, (start + 1) % steps, h));
     }
     let mean_v2 = 0.5 * v_max * v_max;
     let p_load = sum_load / count;
@@ -337,8 +331,21 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
     }
 }
 
+/// The samples whose force is a local maximum of `|F|` within [`PEAK_CANDIDATE_BAND`] of the
+/// largest `f_max`, each given by the step before it (where the refinement starts).
+pub(super) fn refine_candidates(force: &[f64], f_max: f64) -> impl Iterator<Item = usize> + '_ {
+    let steps = force.len();
+    (0..steps).filter_map(move |n| {
+        let here = force[n].abs();
+        let before = force[(n + steps - 1) % steps].abs();
+        let after = force[(n + 1) % steps].abs();
+        (here >= before && here >= after && here >= (1.0 - PEAK_CANDIDATE_BAND) * f_max)
+            .then_some((n + steps - 1) % steps)
+    })
+}
+
 /// Sub-steps per time step in the peak refinement.
-const PEAK_SUBSTEPS: usize = 32;
+pub(super) const PEAK_SUBSTEPS: usize = 32;
 
 /// Local maxima of `|F|` this close (relative) to the largest sample are refined.
 const PEAK_CANDIDATE_BAND: f64 = 0.02;

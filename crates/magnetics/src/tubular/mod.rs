@@ -39,6 +39,7 @@ pub mod circuit;
 pub mod coupled;
 pub mod damper;
 pub mod dynamic;
+pub mod dynamic_coupled;
 pub mod electrical;
 pub mod error;
 pub mod linkage;
