@@ -467,7 +467,7 @@ fn bad_input_names_the_flag_and_leaves_no_file() {
         ),
         (
             &["--model", "comsol"],
-            "expected one of lumped, dynamic, coupled, fem",
+            "expected one of lumped, dynamic, coupled, coupled-dynamic, fem",
         ),
         (
             &["--iron", "atan", "--mu-iron", "1"],
@@ -532,6 +532,54 @@ fn results_beyond_floating_point_fail_the_point_not_silently() {
             }
             assert_eq!(t.s(row, "force_max_N"), "");
             assert_eq!(t.s(row, "bm_T"), "");
+        }
+    }
+}
+
+#[test]
+fn coupled_dynamic_model_meets_the_coupled_closed_form_at_a_small_stroke() {
+    // At 2 um the time domain with the full inductance matrix is the small-stroke phasor
+    // solution of the same mesh equations (a different method); it is identical for any
+    // thread count.
+    let grid = |model: &str, threads: &str| {
+        let mut args = vec![
+            "--model",
+            model,
+            "--connection",
+            "list:standard,star,delta",
+            "--r-ext-ohm",
+            "list:0,8,40",
+            "--freq-hz",
+            "list:10,100",
+            "--amp-mm",
+            "0.002",
+            "--threads",
+            threads,
+        ];
+        if model == "coupled-dynamic" {
+            args.extend(["--steps-per-cycle", "8192"]);
+        }
+        sweep(&args)
+    };
+    let dynamic = grid("coupled-dynamic", "1");
+    assert_eq!(dynamic, grid("coupled-dynamic", "2"));
+    let closed = grid("coupled", "2");
+    let column = |text: &str, name: &str| -> Vec<f64> {
+        let mut lines = text.lines();
+        let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+        let at = header.iter().position(|h| *h == name).unwrap();
+        lines
+            .map(|l| l.split(',').nth(at).unwrap().parse().unwrap())
+            .collect()
+    };
+    for name in ["force_max_N", "damping_energy_N_s_per_m", "power_mean_W"] {
+        let (a, b) = (column(&dynamic, name), column(&closed, name));
+        assert_eq!(a.len(), 18);
+        for (x, y) in a.iter().zip(&b) {
+            assert!(
+                rel(*x, *y) < 1e-5 || (x.abs() < 1e-12 && y.abs() < 1e-12),
+                "{name}: {x} against {y}"
+            );
         }
     }
 }

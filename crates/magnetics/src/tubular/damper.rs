@@ -5,6 +5,7 @@
 use super::circuit::{self, CircuitGeometry, CircuitSolution, MagnetMaterial};
 use super::coupled;
 use super::dynamic::{self, DynamicOptions, Workspace};
+use super::dynamic_coupled;
 use super::electrical::InductanceModel;
 use super::error::DamperError;
 use super::linkage::{CoilLayout, FluxProfile};
@@ -160,6 +161,9 @@ pub enum Model {
     /// The small-stroke closed form with the full inductance matrix: the air-core coupling
     /// between the coils ([`super::coupled`]).
     Coupled,
+    /// The coil-by-coil time-domain model with the full inductance matrix
+    /// ([`super::dynamic_coupled`]).
+    CoupledDynamic(DynamicOptions),
 }
 
 fn positive(name: &'static str, value: f64) -> Result<f64, DamperError> {
@@ -438,6 +442,20 @@ pub fn evaluate_with(
                 excitation.load_resistance,
                 omega,
                 excitation.amplitude,
+            )?
+        }
+        Model::CoupledDynamic(options) => {
+            let coupling = coupled::coil_coupling(&machine)?;
+            let matrix = coupled::inductance_matrix(&machine, &coupling);
+            dynamic_coupled::simulate_coupled(
+                &machine,
+                &matrix,
+                excitation.connection,
+                excitation.load_resistance,
+                excitation.frequency,
+                excitation.amplitude,
+                &options,
+                workspace,
             )?
         }
         Model::Dynamic(options) => dynamic::simulate(

@@ -37,6 +37,8 @@ pub enum DamperMethod {
     Dynamic(DynamicOptions),
     /// The small-stroke closed form with the full inductance matrix ([`super::coupled`]).
     Coupled,
+    /// The time-domain model with the full inductance matrix ([`super::dynamic_coupled`]).
+    CoupledDynamic(DynamicOptions),
     /// The field by finite elements.
     Fem {
         /// Tube overhang, mesh, solver and error estimate.
@@ -185,6 +187,7 @@ impl DamperStudy {
             DamperMethod::Lumped => Model::Lumped,
             DamperMethod::Dynamic(options) => Model::Dynamic(*options),
             DamperMethod::Coupled => Model::Coupled,
+            DamperMethod::CoupledDynamic(options) => Model::CoupledDynamic(*options),
             DamperMethod::Fem {
                 options,
                 positions,

@@ -43,6 +43,9 @@ pub enum DamperMethodName {
     /// The small-stroke closed form with the full inductance matrix (air-core mutual coupling
     /// between the coils).
     Coupled,
+    /// The coil-by-coil time-domain model with the full inductance matrix, at any stroke.
+    #[choice(name = "coupled-dynamic")]
+    CoupledDynamic,
     /// The field by finite elements.
     #[choice(describe = "finite-element")]
     Fem,
@@ -153,7 +156,7 @@ pub struct DamperInputs {
     /// coil connection: standard (each coil on its own load), star or delta (thesis figure 3.7)
     #[input(default = Excitation::default().connection)]
     pub connection: Connection,
-    /// lumped (circuit and small-stroke closed form, no time stepping), dynamic (coil-by-coil time domain) or fem (finite-element force constants in the small-stroke closed form, about 1 s a point)
+    /// lumped (circuit and small-stroke closed form, no time stepping), dynamic (coil-by-coil time domain) or fem (finite-element force constants in the small-stroke closed form, about 1 s a point); also coupled (the small-stroke closed form with the coils' mutual inductance) and coupled-dynamic (the time domain with it, any stroke)
     #[input(default = "lumped")]
     pub model: DamperMethodName,
     /// shaft radius r_s (mm, at scale 1)
@@ -270,14 +273,14 @@ pub struct DamperInputs {
         unit = "mm",
         default = TubularDamper::default().return_depth,
         domain = Domain::non_negative_up_to(LENGTH_MM),
-        methods = "lumped,dynamic,coupled"
+        methods = "lumped,dynamic,coupled,coupled-dynamic"
     )]
     pub return_depth: f64,
     /// air-gap fringing allowance c_f (0 = none; widens the gap flux length by c_f (r_c - r_w); trends only)
     #[input(
         default = TubularDamper::default().fringing,
         domain = Domain::non_negative_up_to(RATIO),
-        methods = "lumped,dynamic,coupled"
+        methods = "lumped,dynamic,coupled,coupled-dynamic"
     )]
     pub fringing: f64,
     /// half-width of the smoothed gap-flux profile (mm, at scale 1; 0 = square profile; r_c - r_w = 5.22 is the gap)
@@ -285,24 +288,24 @@ pub struct DamperInputs {
         unit = "mm",
         default = prototype_smoothing(),
         domain = Domain::non_negative_up_to(LENGTH_MM),
-        methods = "lumped,dynamic,coupled"
+        methods = "lumped,dynamic,coupled,coupled-dynamic"
     )]
     pub smoothing: f64,
     /// mean armature position relative to the stator centre (mm, at scale 1; not published, 0 = centred)
     #[input(unit = "mm", default = TubularDamper::default().armature_offset, domain = Domain::closed(-LENGTH_MM, LENGTH_MM))]
     pub offset: f64,
-    /// time steps per cycle of --model dynamic (a multiple of 4)
+    /// time steps per cycle of --model dynamic (a multiple of 4); also of coupled-dynamic
     #[input(
         default = DynamicOptions::default().steps_per_cycle as f64,
         domain = Domain::closed(16.0, 1_048_576.0).integers(),
-        methods = "dynamic,fem"
+        methods = "dynamic,coupled-dynamic,fem"
     )]
     pub steps_per_cycle: usize,
     /// settled cycles recorded by --model dynamic (the periodic state is exact, so 1 suffices)
     #[input(
         default = DynamicOptions::default().cycles as f64,
         domain = Domain::closed(1.0, 1000.0).integers(),
-        methods = "dynamic,fem"
+        methods = "dynamic,coupled-dynamic,fem"
     )]
     pub cycles: usize,
     /// The finite elements' mesh and solver.
@@ -336,6 +339,7 @@ impl DamperInputs {
             DamperMethodName::Lumped => DamperMethod::Lumped,
             DamperMethodName::Dynamic => DamperMethod::Dynamic(dynamic),
             DamperMethodName::Coupled => DamperMethod::Coupled,
+            DamperMethodName::CoupledDynamic => DamperMethod::CoupledDynamic(dynamic),
             DamperMethodName::Fem => DamperMethod::Fem {
                 options: TubularFemOptions {
                     tube_overhang: self.tube_overhang,
@@ -405,13 +409,13 @@ impl DamperInputs {
 #[derive(Clone, Debug, PartialEq, Outputs)]
 pub struct DamperOutputs {
     /// magnet flux density B_m at the circuit's operating point
-    #[output(unit = "T", methods = "lumped,dynamic,coupled")]
+    #[output(unit = "T", methods = "lumped,dynamic,coupled,coupled-dynamic")]
     pub bm: Option<f64>,
     /// magnet flux per pitch phi/tau (thesis figure 2.6's objective)
-    #[output(unit = "Wb/m", methods = "lumped,dynamic,coupled")]
+    #[output(unit = "Wb/m", methods = "lumped,dynamic,coupled,coupled-dynamic")]
     pub flux_per_pitch: Option<f64>,
     /// eq 2.14's coil voltage constant, all turns excited (the thesis's figure of merit)
-    #[output(unit = "V s/m", methods = "lumped,dynamic,coupled")]
+    #[output(unit = "V s/m", methods = "lumped,dynamic,coupled,coupled-dynamic")]
     pub kv: Option<f64>,
     /// turns of one coil
     pub turns: Option<f64>,
@@ -454,7 +458,7 @@ pub struct DamperOutputs {
     #[output(unit = "T")]
     pub pole_flux_density: Option<f64>,
     /// the thesis's machine damping: eq 2.41 times the magnet-pole pairs (overstates about threefold)
-    #[output(unit = "N s/m", methods = "lumped,dynamic,coupled")]
+    #[output(unit = "N s/m", methods = "lumped,dynamic,coupled,coupled-dynamic")]
     pub damping_short_thesis: Option<f64>,
     /// detent force on the armature at zero current (fem)
     #[output(unit = "N", methods = "fem")]
@@ -525,7 +529,7 @@ impl Study for DamperStudy {
             // a dynamic point is about a millisecond
             DamperMethodName::Dynamic => 16,
             // a coupled point computes its coils' mutual inductances, about 10 ms
-            DamperMethodName::Coupled => 4,
+            DamperMethodName::Coupled | DamperMethodName::CoupledDynamic => 4,
             DamperMethodName::Fem => 1,
         }
     }
