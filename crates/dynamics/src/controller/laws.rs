@@ -91,6 +91,12 @@ pub(super) fn twisting_check(
 pub(super) const INTEGRAL: usize = 0;
 pub(super) const PREVIOUS: usize = 1;
 
+/// The force controllers' start: the integral at zero, the previous error the first one.
+pub(super) fn start_force_error(state: &mut [f64], first: &Measurement) {
+    state.fill(0.0);
+    state[PREVIOUS] = first.dynamic_force();
+}
+
 pub(super) fn advance_error(state: &mut [f64], e: f64, dt: f64) -> (f64, f64) {
     let integral = state[INTEGRAL] + e * dt;
     let rate = (e - state[PREVIOUS]) / dt;
@@ -129,8 +135,7 @@ impl Controller for ForcePid {
         2
     }
     fn start(&self, state: &mut [f64], first: &Measurement) {
-        state.fill(0.0);
-        state[PREVIOUS] = first.dynamic_force();
+        start_force_error(state, first);
     }
     fn control(&self, state: &mut [f64], m: &Measurement, dt: f64) -> f64 {
         self.law(state, m, dt)
@@ -166,8 +171,7 @@ impl Controller for ForceTwisting {
         2
     }
     fn start(&self, state: &mut [f64], first: &Measurement) {
-        state.fill(0.0);
-        state[PREVIOUS] = first.dynamic_force();
+        start_force_error(state, first);
     }
     fn control(&self, state: &mut [f64], m: &Measurement, dt: f64) -> f64 {
         let e = m.dynamic_force();
@@ -229,8 +233,7 @@ impl Controller for FeedbackLinearization {
         3
     }
     fn start(&self, state: &mut [f64], first: &Measurement) {
-        state.fill(0.0);
-        state[PREVIOUS] = first.dynamic_force();
+        start_force_error(state, first);
         state[ESTIMATE] = self.air.settled_state(first.relative_displacement);
     }
     fn control(&self, state: &mut [f64], m: &Measurement, dt: f64) -> f64 {

@@ -30,7 +30,7 @@
 //! Discrete forms as for the printed laws: rectangle rule for the integrals, `sign(0) = 0`,
 //! `w` advanced after the control of the sample is formed.
 
-use super::laws::{advance_error, INTEGRAL, PREVIOUS};
+use super::laws::{advance_error, start_force_error, INTEGRAL};
 use super::signal::{finite_gain, sign, Case, Controller, Measurement};
 use crate::error::DynamicsError;
 
@@ -56,8 +56,7 @@ impl Controller for ForceBoundaryLayer {
         2
     }
     fn start(&self, state: &mut [f64], first: &Measurement) {
-        state.fill(0.0);
-        state[PREVIOUS] = first.dynamic_force();
+        start_force_error(state, first);
     }
     fn control(&self, state: &mut [f64], m: &Measurement, dt: f64) -> f64 {
         let e = m.dynamic_force();

@@ -83,6 +83,12 @@ pub fn inductance_matrix(machine: &Machine, coupling: &[f64]) -> Vec<f64> {
     m
 }
 
+/// The machine's inductance matrix with the air-core coupling of its coils:
+/// [`inductance_matrix`] of [`coil_coupling`].
+pub fn air_core_matrix(machine: &Machine) -> Result<Vec<f64>, DamperError> {
+    Ok(inductance_matrix(machine, &coil_coupling(machine)?))
+}
+
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct C64 {
     re: f64,

@@ -433,8 +433,7 @@ pub fn evaluate_with(
             excitation.amplitude,
         ),
         Model::Coupled => {
-            let coupling = coupled::coil_coupling(&machine)?;
-            let matrix = coupled::inductance_matrix(&machine, &coupling);
+            let matrix = coupled::air_core_matrix(&machine)?;
             coupled::small_stroke_at_mean(
                 &machine,
                 &matrix,
@@ -445,8 +444,7 @@ pub fn evaluate_with(
             )?
         }
         Model::CoupledDynamic(options) => {
-            let coupling = coupled::coil_coupling(&machine)?;
-            let matrix = coupled::inductance_matrix(&machine, &coupling);
+            let matrix = coupled::air_core_matrix(&machine)?;
             dynamic_coupled::simulate_coupled(
                 &machine,
                 &matrix,

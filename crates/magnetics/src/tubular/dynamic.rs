@@ -269,8 +269,7 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
     }
 
     // Pass 2: record.
-    let (mut sum_fv, mut sum_load, mut sum_load2, mut sum_cu) = (0.0, 0.0, 0.0, 0.0);
-    let mut f_max = 0.0f64;
+    let mut sums = CycleSums::default();
     ws.force.clear();
     ws.force.resize(steps, 0.0);
     ws.states.clear();
@@ -298,16 +297,12 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
             p_cu += r_wind[c] * i * i;
             current[c] = a[c] * i + c1[c] * (k1[c] * vel1) - c0[c] * (k_row[c] * vel);
         }
-        sum_fv += force * vel;
-        sum_load += p_load;
-        sum_load2 += p_load * p_load;
-        sum_cu += p_cu;
+        sums.add(force, vel, p_load, p_cu);
         if n < steps {
             ws.force[n] = force;
         }
-        f_max = f_max.max(force.abs());
     }
-    let count = total_steps as f64;
+    let f_max = sums.force_max;
     // Refine every local maximum of |F| within PEAK_CANDIDATE_BAND of the largest sample: the
     // force can have near-equal peaks, and the true largest may fall between samples.
     let mut force_max = f_max;
@@ -316,18 +311,47 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
         state[..m].copy_from_slice(&ws.states[start * m..(start + 1) * m]);
         force_max = force_max.max(refine_peak(p, &ch, &state, (start + 1) % steps, h));
     }
-    let mean_v2 = 0.5 * v_max * v_max;
-    let p_load = sum_load / count;
-    let p_cu = sum_cu / count;
-    let total = p_load + p_cu;
-    Performance {
-        force_max,
-        damping_peak: force_max / v_max,
-        damping_energy: -(sum_fv / count) / mean_v2,
-        power_load_mean: p_load,
-        power_load_rms: (sum_load2 / count).sqrt(),
-        power_copper_mean: p_cu,
-        efficiency: if total > 0.0 { p_load / total } else { 0.0 },
+    sums.performance(force_max, v_max, total_steps)
+}
+
+/// The sums over the recorded samples that [`Performance`] is made of.
+#[derive(Debug, Clone, Copy, Default)]
+pub(super) struct CycleSums {
+    force_velocity: f64,
+    load: f64,
+    load_squared: f64,
+    copper: f64,
+    /// The largest `|F|` of the samples.
+    pub(super) force_max: f64,
+}
+
+impl CycleSums {
+    /// One sample: force `force` (N) at velocity `vel` (m/s), load and copper powers (W).
+    #[inline]
+    pub(super) fn add(&mut self, force: f64, vel: f64, p_load: f64, p_cu: f64) {
+        self.force_velocity += force * vel;
+        self.load += p_load;
+        self.load_squared += p_load * p_load;
+        self.copper += p_cu;
+        self.force_max = self.force_max.max(force.abs());
+    }
+
+    /// The means over `samples`, with the refined peak `force_max` at peak velocity `v_max`.
+    pub(super) fn performance(&self, force_max: f64, v_max: f64, samples: usize) -> Performance {
+        let count = samples as f64;
+        let mean_v2 = 0.5 * v_max * v_max;
+        let p_load = self.load / count;
+        let p_cu = self.copper / count;
+        let total = p_load + p_cu;
+        Performance {
+            force_max,
+            damping_peak: force_max / v_max,
+            damping_energy: -(self.force_velocity / count) / mean_v2,
+            power_load_mean: p_load,
+            power_load_rms: (self.load_squared / count).sqrt(),
+            power_copper_mean: p_cu,
+            efficiency: if total > 0.0 { p_load / total } else { 0.0 },
+        }
     }
 }
 

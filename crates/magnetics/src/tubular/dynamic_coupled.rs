@@ -27,7 +27,7 @@
 
 use super::coupled::meshes;
 use super::dynamic::{
-    foh_coefficients, refine_candidates, simulate, table_row, DynamicOptions, Workspace,
+    foh_coefficients, refine_candidates, simulate, table_row, CycleSums, DynamicOptions, Workspace,
 };
 use super::error::DamperError;
 use super::linkage::MAX_COILS;
@@ -350,8 +350,7 @@ fn run(
             .sum();
         (force, p_load, p_cu)
     };
-    let (mut sum_fv, mut sum_load, mut sum_load2, mut sum_cu) = (0.0, 0.0, 0.0, 0.0);
-    let mut f_max = 0.0f64;
+    let mut sums = CycleSums::default();
     ws.force.clear();
     ws.force.resize(steps, 0.0);
     ws.states.clear();
@@ -372,16 +371,12 @@ fn run(
             let (a, c1, c0) = foh[c];
             q[c] = a * q[c] + c1 * (k1[c] * vel1) - c0 * (k[c] * vel);
         }
-        sum_fv += force * vel;
-        sum_load += p_load;
-        sum_load2 += p_load * p_load;
-        sum_cu += p_cu;
+        sums.add(force, vel, p_load, p_cu);
         if n < steps {
             ws.force[n] = force;
         }
-        f_max = f_max.max(force.abs());
     }
-    let count = total_steps as f64;
+    let f_max = sums.force_max;
     // The peak between samples, as in the uncoupled model: the modes re-run over the two steps
     // around each candidate with sub-steps and the constants at every sub-step.
     let sub_steps = super::dynamic::PEAK_SUBSTEPS;
@@ -411,17 +406,5 @@ fn run(
             force_max = force_max.max(force.abs());
         }
     }
-    let mean_v2 = 0.5 * v_max * v_max;
-    let p_load = sum_load / count;
-    let p_cu = sum_cu / count;
-    let total = p_load + p_cu;
-    Ok(Performance {
-        force_max,
-        damping_peak: force_max / v_max,
-        damping_energy: -(sum_fv / count) / mean_v2,
-        power_load_mean: p_load,
-        power_load_rms: (sum_load2 / count).sqrt(),
-        power_copper_mean: p_cu,
-        efficiency: if total > 0.0 { p_load / total } else { 0.0 },
-    })
+    Ok(sums.performance(force_max, v_max, total_steps))
 }
