@@ -231,8 +231,8 @@ fn constants_row(machine: &Machine, circuit: &MeshCircuit, modes: &Modes, x: f64
             .map(|k| circuit.coil_rows[k * m + a] * grads[k])
             .sum();
     }
-    for c in 0..r {
-        out[c] = (0..m).map(|a| modes.modal[(a, c)] * mesh[a]).sum();
+    for (c, value) in out.iter_mut().enumerate().take(r) {
+        *value = (0..m).map(|a| modes.modal[(a, c)] * mesh[a]).sum();
     }
     let mut zk = [0.0; MAX_COILS];
     for (a, value) in zk.iter_mut().enumerate().take(m) {
