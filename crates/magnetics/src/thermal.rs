@@ -12,8 +12,11 @@
 //! ```
 //!
 //! In steady state `T_h = T_a + P R_ha` and `T_w = T_h + P R_wh`. The capacitances only set the
-//! transient (the network's time constants), which this module reports
-//! ([`ThermalNetwork::time_constants`]) but does not integrate.
+//! transient: [`ThermalNetwork::rates`] gives the right-hand sides above for a caller that
+//! integrates them with its own states (the isolator's time-domain run), and
+//! [`ThermalNetwork::time_constants`] (fixed loss) and [`ThermalNetwork::time_constants_at`] (the
+//! loss `I² R(T_w)` following the winding temperature at a constant current) the network's two
+//! time constants.
 //!
 //! # Temperature dependence
 //! - Copper: `R(T) = R_20 (1 + alpha (T - 20 C))`, `alpha = 0.00393 /K` ([`COPPER_ALPHA`]; the
@@ -60,6 +63,10 @@ pub const DEFAULT_AMBIENT_C: f64 = 25.0;
 pub const DEFAULT_HEAT_TRANSFER: f64 = 25.0;
 /// Default effective thermal conductivity of a winding across its layers (W/(m K)).
 pub const DEFAULT_WINDING_CONDUCTIVITY: f64 = 0.8;
+/// Specific heat of copper at room temperature (J/(kg K); 385, Incropera et al. table A.1).
+pub const COPPER_SPECIFIC_HEAT: f64 = 385.0;
+/// Specific heat of sintered NdFeB (J/(kg K); magnet makers' data sheets give 420-460).
+pub const NDFEB_SPECIFIC_HEAT: f64 = 440.0;
 
 /// The two-node network of one coil (see the module documentation).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -134,9 +141,23 @@ impl ThermalNetwork {
         (rise / (copper_resistance(r20, limit) * self.total_resistance())).sqrt()
     }
 
-    /// The network's two time constants (s), slow first: the reciprocals of the eigenvalues of
-    /// the 2 x 2 system matrix (`R_wh = 0` merges the nodes: one constant, the other 0).
+    /// The network's two time constants (s) at a fixed loss, slow first: the reciprocals of the
+    /// eigenvalues of the 2 x 2 system matrix (`R_wh = 0` merges the nodes: one constant, the
+    /// other 0).
     pub fn time_constants(&self) -> (f64, f64) {
+        self.time_constants_with(0.0)
+    }
+
+    /// The two time constants (s), slow first, at the constant current `current` (A) through a
+    /// coil of resistance `r20` at 20 C: the loss `I² R_20 (1 + alpha (T_w - 20))` grows with the
+    /// winding temperature, a negative conductance `g = I² R_20 alpha` from the winding node
+    /// that slows the network (`None` past thermal runaway, where no steady state exists).
+    pub fn time_constants_at(&self, current: f64, r20: f64) -> Option<(f64, f64)> {
+        self.steady(current, r20)?;
+        Some(self.time_constants_with(current * current * r20 * COPPER_ALPHA))
+    }
+
+    fn time_constants_with(&self, g: f64) -> (f64, f64) {
         let (rwh, rha, cw, ch) = (
             self.winding_to_housing,
             self.housing_to_ambient,
@@ -144,18 +165,31 @@ impl ThermalNetwork {
             self.housing_capacity,
         );
         if rwh == 0.0 {
-            return (rha * (cw + ch), 0.0);
+            return (rha * (cw + ch) / (1.0 - g * rha), 0.0);
         }
-        // A = [[-1/(Rwh Cw), 1/(Rwh Cw)], [1/(Rwh Ch), -(1/Rwh + 1/Rha)/Ch]]
-        let a = 1.0 / (rwh * cw);
+        // A = [[-(1/Rwh - g)/Cw, 1/(Rwh Cw)], [1/(Rwh Ch), -(1/Rwh + 1/Rha)/Ch]]
+        let a = (1.0 / rwh - g) / cw;
         let d = (1.0 / rwh + 1.0 / rha) / ch;
         let trace = a + d;
-        let det = a * d - a / (rwh * ch);
+        let det = a * d - 1.0 / (rwh * rwh * cw * ch);
         let disc = (trace * trace - 4.0 * det).max(0.0).sqrt();
         // Stable roots of l^2 - trace l + det = 0 (both positive).
         let big = 0.5 * (trace + disc);
         let small = det / big;
         (1.0 / small, 1.0 / big)
+    }
+
+    /// The rates `(dT_w/dt, dT_h/dt)` (K/s) of the network at winding and housing temperatures
+    /// `winding`, `housing` (C) with the loss `loss` (W) generated in the winding (the equations
+    /// of the module documentation).
+    #[inline]
+    pub fn rates(&self, winding: f64, housing: f64, loss: f64) -> (f64, f64) {
+        let through = (winding - housing) / self.winding_to_housing;
+        let out = (housing - self.ambient) / self.housing_to_ambient;
+        (
+            (loss - through) / self.winding_capacity,
+            (through - out) / self.housing_capacity,
+        )
     }
 }
 
@@ -266,5 +300,38 @@ mod tests {
             ..n
         };
         assert_eq!(merged.time_constants(), (2.3 * 340.0, 0.0));
+    }
+
+    #[test]
+    fn time_constants_with_the_resistance_following_temperature() {
+        let n = network();
+        let (i, r20) = (1.5, 3.0);
+        let (slow, fast) = n.time_constants_at(i, r20).unwrap();
+        // Independent route: the characteristic polynomial of the matrix with the winding's
+        // negative conductance g, l^2 + (a + d) l + (a d - b c) with a = (1/Rwh - g)/Cw ...
+        let g = i * i * r20 * COPPER_ALPHA;
+        let (a, b) = ((1.0 / 0.7 - g) / 40.0, 1.0 / (0.7 * 40.0));
+        let (c, d) = (1.0 / (0.7 * 300.0), (1.0 / 0.7 + 1.0 / 2.3) / 300.0);
+        for tau in [slow, fast] {
+            let l = -1.0 / tau;
+            let p = l * l + (a + d) * l + (a * d - b * c);
+            assert!(p.abs() < 1e-12 * (a * d), "{tau} {p}");
+        }
+        assert!(
+            slow > n.time_constants().0,
+            "the growing loss slows the network"
+        );
+        assert_eq!(n.time_constants_at(0.0, r20), Some(n.time_constants()));
+        assert!(n.time_constants_at(100.0, r20).is_none());
+    }
+
+    #[test]
+    fn rates_vanish_at_the_steady_state() {
+        let n = network();
+        let s = n.steady(1.5, 3.0).unwrap();
+        let (dw, dh) = n.rates(s.winding, s.housing, s.loss);
+        assert!(dw.abs() < 1e-12 && dh.abs() < 1e-12, "{dw} {dh}");
+        let (dw, dh) = n.rates(n.ambient, n.ambient, 40.0);
+        assert_eq!((dw, dh), (1.0, 0.0));
     }
 }

@@ -43,10 +43,12 @@
 //! enamelled round wire typically reaches 0.55-0.65), copper conductivity 5.96e7 S/m, NdFeB
 //! density 7500 kg/m³, copper density 8960 kg/m³, standard gravity 9.80665 m/s².
 
+pub mod coil;
 pub mod pair;
 pub mod study;
 pub mod table;
 
+pub use coil::{stack_magnet_mass, stack_winding, ThermalSettings};
 pub use pair::{
     Equilibrium, ForceCoefficients, StackError, StackGeometry, StackMaterials, StackPair,
     StackReport,

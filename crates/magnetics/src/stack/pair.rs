@@ -5,7 +5,7 @@
 use crate::body::{Body, Coil, Magnet};
 use crate::force::{body_force, magnet_pair_force_and_slope};
 use crate::quadrature::GaussLegendre;
-use crate::winding::{self, CoilWindow, TurnsSpec, Winding, WindingError};
+use crate::winding::{self, Winding, WindingError};
 use thiserror::Error;
 
 /// A stack geometry that cannot be evaluated.
@@ -252,18 +252,7 @@ impl<'a> StackPair<'a> {
     ) -> Result<Self, StackError> {
         geometry.validate()?;
         materials.validate()?;
-        let window = CoilWindow::new(
-            geometry.magnet_outer_radius(),
-            geometry.outer_radius,
-            geometry.height,
-        )?;
-        let wire = winding::awg_diameter(materials.awg)?;
-        let winding = Winding::new(
-            window,
-            wire,
-            TurnsSpec::FromFill(materials.fill_factor),
-            materials.conductivity,
-        )?;
+        let winding = super::coil::stack_winding(&geometry, &materials)?;
         Ok(StackPair {
             geometry,
             materials,
@@ -421,10 +410,7 @@ impl<'a> StackPair<'a> {
             w.window.length,
             w.turns,
         );
-        let magnet_volume = core::f64::consts::PI
-            * (g.magnet_outer_radius().powi(2) - g.bore_radius().powi(2))
-            * g.height;
-        let magnet_mass = 2.0 * materials.magnet_density * magnet_volume;
+        let magnet_mass = 2.0 * super::coil::stack_magnet_mass(g, materials);
         let copper_mass = 2.0 * w.copper_mass(materials.copper_density);
         let mass = magnet_mass + copper_mass;
         StackReport {
