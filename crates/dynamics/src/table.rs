@@ -15,10 +15,15 @@ use crate::isolator::{
     default_pneumatic, HarmonicRunOptions, Isolator, IsolatorParams, DEFAULT_GAUGE_PRESSURE,
     DEFAULT_LOSS_PEAK_HZ,
 };
+use crate::isolator::{Connection, CurrentLoop, StackCoils};
 use crate::linear::{check_controller, passive_transmissibility, periodic_state};
 use crate::stack_force::CurveFit;
 use crate::DynamicsError;
 use hevis_hydraulics::pneumatic::{PneumaticSpringParams, STANDARD_GRAVITY};
+use hevis_magnetics::stack::{StackGeometry, StackMaterials, ThermalSettings};
+use hevis_magnetics::thermal::remanence_factor;
+use hevis_magnetics::winding::MAX_FILL_FACTOR;
+use hevis_model::bounds::{CONDUCTIVITY_S_PER_M, LENGTH_MM};
 use hevis_model::{Choice, Domain, Inputs, Outputs, Status, Study};
 
 /// The base motion of a design point.
@@ -189,6 +194,9 @@ pub struct IsolatorInputs {
         domain = Domain::NON_NEGATIVE
     )]
     pub amp_tau: f64,
+    /// given: the current loop's time constant is --amp-tau-ms; coils: L/R of the stacks' coils at the static gaps (replaces --amp-tau-ms)
+    #[input(default = IsolatorParams::default().current_loop)]
+    pub current_loop: CurrentLoop,
     /// penalty gain k_pe of eq 5.27 (V/mm)
     #[input(unit = "V/mm", default = Penalty::default().gain(), domain = Domain::NON_NEGATIVE)]
     pub kpe: f64,
@@ -254,6 +262,48 @@ pub struct IsolatorInputs {
         domain = WHOLE_POSITIVE
     )]
     pub recorded_cycles: usize,
+    /// how the amplifier feeds the stacks' coils: parallel (eq 5.26's k_n coils) or series
+    #[input(default = StackCoils::default().connection)]
+    pub connection: Connection,
+    /// stack coils: magnet share b/a of the radial room a = c - d, in (0, 1) (hevis's stack model, for the coils' circuit and heat)
+    #[input(default = StackCoils::default().geometry.magnet_ratio, domain = Domain::OPEN_UNIT)]
+    pub b_over_a: f64,
+    /// stack coils: bore ratio d/c, in (0, 1)
+    #[input(default = StackCoils::default().geometry.bore_ratio, domain = Domain::OPEN_UNIT)]
+    pub d_over_c: f64,
+    /// stack coils: stack height e (mm)
+    #[input(
+        unit = "mm",
+        default = StackCoils::default().geometry.height,
+        domain = Domain::positive_up_to(LENGTH_MM)
+    )]
+    pub e: f64,
+    /// stack coils: stack outer radius c (mm)
+    #[input(
+        unit = "mm",
+        default = StackCoils::default().geometry.outer_radius,
+        domain = Domain::positive_up_to(LENGTH_MM)
+    )]
+    pub c: f64,
+    /// stack coils: wire gauge (AWG, 0-40; the force law's current is this winding's)
+    #[input(default = StackCoils::default().materials.awg, domain = Domain::closed(0.0, 40.0))]
+    pub awg: f64,
+    /// stack coils: copper fill factor of the coil window
+    #[input(
+        default = StackCoils::default().materials.fill_factor,
+        domain = Domain::open_closed(0.0, MAX_FILL_FACTOR)
+    )]
+    pub fill_factor: f64,
+    /// stack coils: wire conductivity (S/m)
+    #[input(
+        unit = "S/m",
+        default = StackCoils::default().materials.conductivity,
+        domain = Domain::positive_up_to(CONDUCTIVITY_S_PER_M)
+    )]
+    pub conductivity: f64,
+    /// One coil's thermal network.
+    #[input(flatten)]
+    pub thermal: ThermalSettings,
 }
 
 /// What one design point asks for, in library terms.
@@ -351,6 +401,24 @@ impl IsolatorInputs {
             amplifier,
             penalty,
             sample_period: 1.0 / self.sample_rate,
+            coils: StackCoils {
+                geometry: StackGeometry {
+                    outer_radius: self.c,
+                    bore_ratio: self.d_over_c,
+                    magnet_ratio: self.b_over_a,
+                    height: self.e,
+                    iron_ratio: 0.0,
+                },
+                materials: StackMaterials {
+                    awg: self.awg,
+                    fill_factor: self.fill_factor,
+                    conductivity: self.conductivity,
+                    ..StackMaterials::default()
+                },
+                connection: self.connection,
+                thermal: self.thermal,
+            },
+            current_loop: self.current_loop,
             ..IsolatorParams::default()
         };
         let gains = Gains {
@@ -513,6 +581,39 @@ pub struct IsolatorOutputs {
     /// harmonic: simulated time before recording
     #[output(unit = "s")]
     pub settle_time: Option<f64>,
+    /// turns of one stack coil
+    pub turns: f64,
+    /// resistance of one coil at 20 C
+    #[output(unit = "ohm")]
+    pub coil_resistance: f64,
+    /// air-core self-inductance of one coil
+    #[output(unit = "H")]
+    pub coil_inductance: f64,
+    /// largest |coupling coefficient| of neighbouring coils at the static gaps (their fluxes oppose)
+    pub coupling_adjacent: f64,
+    /// largest |coupling coefficient| of coils two apart (empty for 2 stacks)
+    pub coupling_next: Option<f64>,
+    /// inductance the amplifier sees (--connection)
+    #[output(unit = "H")]
+    pub equivalent_inductance: f64,
+    /// resistance the amplifier sees at 20 C
+    #[output(unit = "ohm")]
+    pub equivalent_resistance: f64,
+    /// L/R of the coils' equivalent circuit, the current loop of --current-loop coils
+    #[output(unit = "ms")]
+    pub coil_time_constant: f64,
+    /// steady winding temperature at current_rms_A, resistance following it (empty: thermal runaway)
+    #[output(unit = "C", name = "coil_temperature_C")]
+    pub coil_temperature: Option<f64>,
+    /// resistance of one coil at coil_temperature_C
+    #[output(unit = "ohm")]
+    pub coil_resistance_hot: Option<f64>,
+    /// coil current whose steady winding temperature is winding_limit_C
+    #[output(unit = "A")]
+    pub continuous_current: f64,
+    /// 2 F_e2(z) I_c at the top pair's static gap, the current gain scaled by the remanence at the housing temperature (-0.12 %/K)
+    #[output(unit = "N")]
+    pub force_variation_continuous: f64,
 }
 
 /// The isolator model.
@@ -577,8 +678,38 @@ impl IsolatorStudy {
             }
         }
         out.reduction_pct = 100.0 * (1.0 - out.transmissibility / out.transmissibility_off);
+        coil_outputs(iso, out)?;
         Ok(status)
     }
+}
+
+/// The coils' circuit and thermal columns of a point whose run gave `out.current_rms`.
+fn coil_outputs(iso: &Isolator, out: &mut IsolatorOutputs) -> Result<(), DynamicsError> {
+    let circuit = iso.coil_circuit()?;
+    out.turns = circuit.turns;
+    out.coil_resistance = circuit.coil_resistance;
+    out.coil_inductance = circuit.self_inductance();
+    out.coupling_adjacent = circuit.adjacent_coupling();
+    out.coupling_next = circuit.next_coupling();
+    out.equivalent_inductance = circuit.equivalent_inductance;
+    out.equivalent_resistance = circuit.equivalent_resistance;
+    out.coil_time_constant = circuit.time_constant;
+    let network = iso.thermal_network();
+    let r20 = circuit.coil_resistance;
+    let hot = network.steady(out.current_rms, r20);
+    out.coil_temperature = hot.map(|s| s.winding);
+    out.coil_resistance_hot = hot.map(|s| s.resistance);
+    let limit = iso.params().coils.thermal.winding_limit;
+    let continuous = network.continuous_current(r20, limit);
+    out.continuous_current = continuous;
+    let housing = network.steady(continuous, r20).map_or(limit, |s| s.housing);
+    let stacks = iso.params().stacks;
+    let gain = iso
+        .params()
+        .force_model
+        .current_gain(iso.static_gaps()[stacks - 2]);
+    out.force_variation_continuous = 2.0 * gain * remanence_factor(housing) * continuous;
+    Ok(())
 }
 
 impl Study for IsolatorStudy {
@@ -631,8 +762,8 @@ mod tests {
     #[test]
     fn the_table_is_consistent_and_its_defaults_are_the_librarys() {
         hevis_model::validate(hevis_model::model(IsolatorStudy).as_ref()).unwrap();
-        assert_eq!(IsolatorInputs::LEN, 52);
-        assert_eq!(IsolatorOutputs::TABLE.len(), 13);
+        assert_eq!(IsolatorInputs::LEN, 66);
+        assert_eq!(IsolatorOutputs::TABLE.len(), 25);
         let row = hevis_model::default_row(IsolatorInputs::table()).expect("constant defaults");
         let x = IsolatorInputs::from_row(&row);
         let point = x.point(&IsolatorInputs::flags(&row)).unwrap();
@@ -656,6 +787,8 @@ mod tests {
         assert_eq!(same_area.amplifier, library.amplifier);
         assert_eq!(same_area.penalty, library.penalty);
         assert_eq!(same_area.sample_period, library.sample_period);
+        assert_eq!(same_area.coils, library.coils);
+        assert_eq!(same_area.current_loop, library.current_loop);
         assert_eq!(point.gains, Gains::default());
         assert_eq!(point.options, HarmonicRunOptions::default());
     }

@@ -65,6 +65,8 @@
 //!
 //! # Layout
 //! - `params`: [`IsolatorParams`] and the default pneumatic spring;
+//! - `coils`: the stacks' coils, their inductance matrix, connection, current-loop time constant
+//!   and thermal network ([`coils::StackCoils`]);
 //! - `plant`: [`Isolator`], its equilibrium, state derivatives, measurement and controllers;
 //! - `simulation`: the sampled loop stepped by RK4, and time series;
 //! - `response`: harmonic and random responses ([`Isolator::harmonic_response`],
@@ -77,11 +79,13 @@
 //! [`Case::Force`]: crate::Case::Force
 //! [`CurveFit::gap_for_force`]: crate::stack_force::CurveFit::gap_for_force
 
+pub mod coils;
 pub(crate) mod params;
 pub(crate) mod plant;
 mod response;
 mod simulation;
 
+pub use coils::{CoilCircuit, Connection, CurrentLoop, StackCoils};
 pub use params::{default_pneumatic, IsolatorParams, DEFAULT_GAUGE_PRESSURE, DEFAULT_LOSS_PEAK_HZ};
 pub use plant::{case_name, Isolator, PlantOutputs, MAX_STACKS};
 pub use response::{

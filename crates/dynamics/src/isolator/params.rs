@@ -2,6 +2,7 @@
 //! prototype under a 60 kg load, the Table 5.3 force law, and the pneumatic spring the thesis gives
 //! no data for ([`default_pneumatic`], its loss peak at [`DEFAULT_LOSS_PEAK_HZ`]).
 
+use super::coils::{CurrentLoop, StackCoils};
 use crate::controller::{Amplifier, Case, Penalty};
 use crate::friction::Friction;
 use crate::stack_force::CurveFit;
@@ -39,6 +40,10 @@ pub struct IsolatorParams {
     pub penalty: Penalty,
     /// Controller sample period `T_s` (s).
     pub sample_period: f64,
+    /// The stacks' coils: their circuit and thermal network.
+    pub coils: StackCoils,
+    /// Whether the current loop's time constant is the amplifier's or the coils' `L/R`.
+    pub current_loop: CurrentLoop,
 }
 
 /// hevis's default pneumatic spring for the isolator (the thesis gives no pneumatic data):
@@ -75,7 +80,8 @@ impl Default for IsolatorParams {
     /// force law, [`default_pneumatic`] with its tank, 150 N s/m viscous and 2 N Coulomb friction
     /// over 1 mm/s (the o-ring and the bushing; the thesis gives no values), the default
     /// [`Amplifier`] (an ideal current source, +-2.5 A) and [`Penalty`], a 4 mm locked gap,
-    /// 1 kHz sampling.
+    /// 1 kHz sampling, the stack model's coils ([`StackCoils::default`]) in parallel, the
+    /// amplifier's own current loop.
     fn default() -> Self {
         Self {
             case: Case::Acceleration,
@@ -92,6 +98,8 @@ impl Default for IsolatorParams {
             amplifier: Amplifier::default(),
             penalty: Penalty::default(),
             sample_period: 1e-3,
+            coils: StackCoils::default(),
+            current_loop: CurrentLoop::Given,
         }
     }
 }

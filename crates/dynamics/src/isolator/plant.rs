@@ -3,14 +3,16 @@
 //! state derivatives and outputs ([`Isolator::evaluate`]), the controller's measurement, and the
 //! controllers built for its case ([`Isolator::controller`]).
 
+use super::coils::{CoilCircuit, CurrentLoop};
 use super::params::IsolatorParams;
 use crate::air_spring::AirSpring;
 use crate::controller::{
-    AccelerationPi, AccelerationTwisting, AnyController, Case, Controller, ControllerKind,
-    FeedbackLinearization, ForcePid, ForceTwisting, Gains, Measurement,
+    AccelerationPi, AccelerationTwisting, Amplifier, AnyController, Case, Controller,
+    ControllerKind, FeedbackLinearization, ForcePid, ForceTwisting, Gains, Measurement,
 };
 use crate::error::{finite, non_negative, positive, DynamicsError};
 use crate::stack_force::CurveFit;
+use hevis_magnetics::thermal::ThermalNetwork;
 
 /// Most stacks in one column.
 pub const MAX_STACKS: usize = 16;
@@ -52,11 +54,14 @@ pub struct Isolator {
     air_index: Option<usize>,
     pub(super) current_index: Option<usize>,
     fastest_rate: f64,
+    thermal: ThermalNetwork,
+    coil_resistance: f64,
+    circuit: Option<CoilCircuit>,
 }
 
 impl Isolator {
     /// Validates `params` and finds the static equilibrium.
-    pub fn new(params: IsolatorParams) -> Result<Self, DynamicsError> {
+    pub fn new(mut params: IsolatorParams) -> Result<Self, DynamicsError> {
         let p = &params;
         if !(2..=MAX_STACKS).contains(&p.stacks) {
             return Err(DynamicsError::BadCount {
@@ -127,6 +132,18 @@ impl Isolator {
             pair_forces[pair] = needed;
         }
         let static_force = pair_forces[top_pair] + air.static_force();
+        let winding = params.coils.winding()?;
+        let thermal = params.coils.network()?;
+        let mut circuit = None;
+        if params.current_loop == CurrentLoop::Coils {
+            // The one place the coils' L/R becomes the current loop's time constant.
+            let c = params.coils.circuit(&gaps[..n - 1])?;
+            let a = params.amplifier;
+            params.amplifier = Amplifier::new(a.gain(), a.max_current(), c.time_constant)?;
+            circuit = Some(c);
+        }
+        let p = &params;
+        let model = &p.force_model;
         let moving = match p.case {
             Case::Acceleration => n - 1,
             Case::Force => n - 2,
@@ -172,7 +189,30 @@ impl Isolator {
             air_index,
             current_index,
             fastest_rate: fastest,
+            thermal,
+            coil_resistance: winding.resistance(),
+            circuit,
         })
+    }
+
+    /// The coils' circuit at the static gaps ([`super::StackCoils::circuit`]; about a
+    /// millisecond per pair of coils, kept from [`Isolator::new`] when the current loop is the
+    /// coils').
+    pub fn coil_circuit(&self) -> Result<CoilCircuit, DynamicsError> {
+        match &self.circuit {
+            Some(c) => Ok(c.clone()),
+            None => self.params.coils.circuit(self.static_gaps()),
+        }
+    }
+
+    /// One coil's thermal network.
+    pub fn thermal_network(&self) -> &ThermalNetwork {
+        &self.thermal
+    }
+
+    /// Resistance of one coil at 20 C (ohm).
+    pub fn coil_resistance(&self) -> f64 {
+        self.coil_resistance
     }
 
     /// The parameters.

@@ -8,6 +8,7 @@ use super::plant::{Isolator, PlantOutputs, MAX_STACKS};
 use crate::controller::{Controller, Measurement, MAX_CONTROLLER_STATES};
 use crate::error::{non_negative, positive, DynamicsError};
 use crate::excitation::{BaseMotion, HarmonicBase};
+use hevis_magnetics::thermal::copper_resistance;
 
 /// The most RK4 steps one run may take (about 30 s of computing); a run asking for more is an
 /// error rather than a hang.
@@ -17,7 +18,9 @@ pub const MAX_STEPS: f64 = 5e7;
 const MAX_PLANT: usize = 2 * MAX_STACKS + 2;
 /// Quadratures integrated beside the plant.
 const QUADRATURES: usize = 6;
-const MAX_STATE: usize = MAX_PLANT + QUADRATURES;
+/// The coil's thermal states after the quadratures: winding and housing temperatures (C).
+const THERMAL: usize = 2;
+const MAX_STATE: usize = MAX_PLANT + QUADRATURES + THERMAL;
 /// Quadrature slots after the plant's states.
 pub(super) const Q_MEAN: usize = 0;
 pub(super) const Q_COS: usize = 1;
@@ -25,6 +28,9 @@ pub(super) const Q_SIN: usize = 2;
 pub(super) const Q_SQUARE: usize = 3;
 pub(super) const Q_CURRENT_SQUARE: usize = 4;
 pub(super) const Q_BASE_SQUARE: usize = 5;
+/// Thermal slots after the plant's states.
+const T_WINDING: usize = QUADRATURES;
+const T_HOUSING: usize = QUADRATURES + 1;
 
 /// One sample of a time series.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -45,6 +51,12 @@ pub struct SeriesSample {
     pub current: f64,
     /// The smallest gap (m).
     pub min_gap: f64,
+    /// Winding temperature of a coil (C).
+    pub coil_temperature: f64,
+    /// Housing (and magnet) temperature of a stack (C).
+    pub housing_temperature: f64,
+    /// Resistance of a coil at its winding temperature (ohm).
+    pub coil_resistance: f64,
 }
 
 /// The time-only inputs of one RK4 stage.
@@ -101,6 +113,9 @@ impl<'a> Runner<'a> {
         }
         let mut state = [0.0; MAX_STATE];
         state[..iso.plant_len].copy_from_slice(&initial[..iso.plant_len]);
+        let ambient = iso.thermal_network().ambient;
+        state[iso.plant_len + T_WINDING] = ambient;
+        state[iso.plant_len + T_HOUSING] = ambient;
         let mut substeps = iso.substeps(motion.highest_frequency());
         // The coil current enters the stages in closed form, but its step at each sample is a
         // transient of time constant tau_a that the force (and the output's quadratures)
@@ -125,7 +140,7 @@ impl<'a> Runner<'a> {
             harmonic,
             state,
             controller_state: [0.0; MAX_CONTROLLER_STATES],
-            len: iso.plant_len + QUADRATURES,
+            len: iso.plant_len + QUADRATURES + THERMAL,
             time: 0.0,
             next_sample: 0,
             at_sample: true,
@@ -195,6 +210,11 @@ impl<'a> Runner<'a> {
         dy[np + Q_SQUARE] = out * out;
         dy[np + Q_CURRENT_SQUARE] = o.current * o.current;
         dy[np + Q_BASE_SQUARE] = stage.base[2] * stage.base[2];
+        let (tw, th) = (y[np + T_WINDING], y[np + T_HOUSING]);
+        let loss = o.current * o.current * copper_resistance(self.iso.coil_resistance(), tw);
+        let (dw, dh) = self.iso.thermal_network().rates(tw, th, loss);
+        dy[np + T_WINDING] = dw;
+        dy[np + T_HOUSING] = dh;
         o
     }
 
@@ -299,6 +319,12 @@ impl<'a> Runner<'a> {
         Ok(())
     }
 
+    /// The winding and housing temperatures now (C).
+    pub(super) fn temperatures(&self) -> (f64, f64) {
+        let np = self.iso.plant_len;
+        (self.state[np + T_WINDING], self.state[np + T_HOUSING])
+    }
+
     pub(super) fn quadratures(&self) -> [f64; QUADRATURES] {
         let np = self.iso.plant_len;
         let mut q = [0.0; QUADRATURES];
@@ -383,6 +409,7 @@ impl Isolator {
             if k % every as u64 == 0 {
                 let base = motion.at(t);
                 let o = runner.last_outputs;
+                let (coil_temperature, housing_temperature) = runner.temperatures();
                 out.push(SeriesSample {
                     time: t,
                     base_displacement: base[0],
@@ -392,6 +419,9 @@ impl Isolator {
                     command: runner.command,
                     current: o.current,
                     min_gap: o.min_gap,
+                    coil_temperature,
+                    housing_temperature,
+                    coil_resistance: copper_resistance(self.coil_resistance(), coil_temperature),
                 });
             }
         }
