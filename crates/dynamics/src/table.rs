@@ -762,7 +762,7 @@ mod tests {
     #[test]
     fn the_table_is_consistent_and_its_defaults_are_the_librarys() {
         hevis_model::validate(hevis_model::model(IsolatorStudy).as_ref()).unwrap();
-        assert_eq!(IsolatorInputs::LEN, 66);
+        assert_eq!(IsolatorInputs::LEN, 65);
         assert_eq!(IsolatorOutputs::TABLE.len(), 25);
         let row = hevis_model::default_row(IsolatorInputs::table()).expect("constant defaults");
         let x = IsolatorInputs::from_row(&row);

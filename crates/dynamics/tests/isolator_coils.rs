@@ -285,3 +285,61 @@ fn the_coil_temperature_transient_at_a_saturated_current() {
     );
     assert!(worst < 1e-7, "{worst} K");
 }
+
+#[test]
+fn a_sweep_of_the_stroke_heats_the_coils_and_their_resistance_follows() {
+    use hevis_dynamics::table::{IsolatorInputs, IsolatorOutputs, IsolatorStudy};
+    use hevis_model::{Inputs, Study};
+    let row = hevis_model::default_row(IsolatorInputs::table()).unwrap();
+    let mut x = IsolatorInputs::from_row(&row);
+    x.case = hevis_dynamics::Case::Force;
+    x.controller = ControllerKind::Pid;
+    let network = Isolator::new(IsolatorParams::default())
+        .unwrap()
+        .thermal_network()
+        .to_owned();
+    // The network's total resistance written out from the stack (c = 60 mm, e = 25 mm, coil
+    // from d + b to c, k = 0.8, h = 25), not from the library.
+    let (c, e): (f64, f64) = (0.06, 0.025);
+    let ri = c / 12.0 + 0.6 * (c - c / 12.0);
+    let (a2, b2) = (ri * ri, c * c);
+    let w = b2 - a2;
+    let rwh = (0.25 - a2 / (2.0 * w) + a2 * a2 * (c / ri).ln() / (w * w))
+        / (core::f64::consts::TAU * 0.8 * e);
+    let rha = 1.0 / (25.0 * core::f64::consts::TAU * c * e);
+    assert!(rel(network.total_resistance(), rwh + rha) < 1e-12);
+    let mut last = (0.0, 0.0, 0.0);
+    for amp_mm in [0.25, 0.5, 1.0] {
+        x.amp = amp_mm * 1e-3;
+        let mut out = IsolatorOutputs::default();
+        let status = IsolatorStudy.evaluate(&x, &mut out);
+        assert!(
+            !matches!(status, hevis_model::Status::Failed(_)),
+            "{status:?}"
+        );
+        let (i, r20) = (out.current_rms, out.coil_resistance);
+        let t = out.coil_temperature.unwrap();
+        // Independent route: iterate T -> T_a + I² R(T) R_th.
+        let mut fixed = network.ambient;
+        for _ in 0..500 {
+            fixed = network.ambient
+                + i * i * r20 * (1.0 + COPPER_ALPHA * (fixed - REFERENCE_C)) * (rwh + rha);
+        }
+        assert!((t - fixed).abs() < 1e-9, "{t} {fixed}");
+        let hot = out.coil_resistance_hot.unwrap();
+        assert!(rel(hot, r20 * (1.0 + COPPER_ALPHA * (t - REFERENCE_C))) < 1e-14);
+        assert!(
+            i > last.0 && t > last.1 && hot > last.2,
+            "rises with the stroke"
+        );
+        last = (i, t, hot);
+        // The continuous current's steady winding temperature is the limit.
+        let ic = out.continuous_current;
+        let s = network.steady(ic, r20).unwrap();
+        assert!((s.winding - 155.0).abs() < 1e-6, "{}", s.winding);
+        eprintln!(
+            "amp {amp_mm} mm: I_rms {i} A, T {t} C, R {hot} ohm, I_c {ic} A, dF_c {} N",
+            out.force_variation_continuous
+        );
+    }
+}

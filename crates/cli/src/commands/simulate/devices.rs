@@ -559,6 +559,9 @@ pub fn isolator(a: &IsolatorArgs, out: &mut impl Write, err: &mut impl Write) ->
                     s.signal,
                     s.command,
                     s.current,
+                    s.coil_temperature,
+                    s.housing_temperature,
+                    s.coil_resistance,
                 ]
             })
             .collect();
@@ -580,6 +583,9 @@ pub fn isolator(a: &IsolatorArgs, out: &mut impl Write, err: &mut impl Write) ->
                 "control_signal_V",
                 "current_command_A",
                 "current_A",
+                "coil_temperature_C",
+                "housing_temperature_C",
+                "coil_resistance_ohm",
             ],
             &rows,
             &info,
