@@ -39,7 +39,7 @@
 use crate::error::DynamicsError;
 use hevis_magnetics::inductance::{cholesky, coupling, inductance_matrix};
 use hevis_magnetics::stack::{
-    stack_magnet_mass, stack_winding, StackGeometry, StackMaterials, ThermalSettings,
+    stack_magnet_volume, stack_winding, StackGeometry, StackMaterials, ThermalSettings,
 };
 use hevis_magnetics::thermal::ThermalNetwork;
 use hevis_magnetics::Coil;
@@ -211,7 +211,7 @@ impl StackCoils {
         Ok(self.thermal.network(
             &self.geometry,
             w.copper_mass(self.materials.copper_density),
-            stack_magnet_mass(&self.geometry, &self.materials),
+            self.materials.magnet_density * stack_magnet_volume(&self.geometry),
         ))
     }
 }

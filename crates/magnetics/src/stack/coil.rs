@@ -111,11 +111,8 @@ pub fn stack_winding(
     )?)
 }
 
-/// The magnet mass of one stack (kg): the ring `d .. d + b` by `e` at `materials`' density.
-pub fn stack_magnet_mass(geometry: &StackGeometry, materials: &StackMaterials) -> f64 {
+/// The magnet volume of one stack (m³): the ring `d .. d + b` by `e`.
+pub fn stack_magnet_volume(geometry: &StackGeometry) -> f64 {
     let g = geometry;
-    materials.magnet_density
-        * core::f64::consts::PI
-        * (g.magnet_outer_radius().powi(2) - g.bore_radius().powi(2))
-        * g.height
+    core::f64::consts::PI * (g.magnet_outer_radius().powi(2) - g.bore_radius().powi(2)) * g.height
 }

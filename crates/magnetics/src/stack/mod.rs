@@ -48,7 +48,7 @@ pub mod pair;
 pub mod study;
 pub mod table;
 
-pub use coil::{stack_magnet_mass, stack_winding, ThermalSettings};
+pub use coil::{stack_magnet_volume, stack_winding, ThermalSettings};
 pub use pair::{
     Equilibrium, ForceCoefficients, StackError, StackGeometry, StackMaterials, StackPair,
     StackReport,

@@ -410,7 +410,7 @@ impl<'a> StackPair<'a> {
             w.window.length,
             w.turns,
         );
-        let magnet_mass = 2.0 * super::coil::stack_magnet_mass(g, materials);
+        let magnet_mass = 2.0 * materials.magnet_density * super::coil::stack_magnet_volume(g);
         let copper_mass = 2.0 * w.copper_mass(materials.copper_density);
         let mass = magnet_mass + copper_mass;
         StackReport {
