@@ -99,6 +99,11 @@ fn two_coils_in_parallel_and_in_series_against_the_closed_forms() {
     assert!(rel(parallel_inductance(&matrix, 2).unwrap(), want) < 1e-15);
     assert!(rel(series_inductance(&matrix, 2), l1 + l2 + 2.0 * m12) < 1e-15);
     assert!(parallel_inductance(&[1.0, 2.0, 2.0, 1.0], 2).is_none());
+    // The coupling's change over a 1 mm stroke (documented as about 3.5 %).
+    let k_at = |z: f64| coils.circuit(&[z]).unwrap().adjacent_coupling();
+    let (k0, up, down) = (k_at(gap), k_at(gap + 1e-3), k_at(gap - 1e-3));
+    eprintln!("k {down} {k0} {up}");
+    assert!(rel(up, k0) < 0.04 && rel(down, k0) < 0.04);
 }
 
 #[test]
@@ -308,6 +313,10 @@ fn a_sweep_of_the_stroke_heats_the_coils_and_their_resistance_follows() {
         / (core::f64::consts::TAU * 0.8 * e);
     let rha = 1.0 / (25.0 * core::f64::consts::TAU * c * e);
     assert!(rel(network.total_resistance(), rwh + rha) < 1e-12);
+    eprintln!(
+        "default network: {network:?}, time constants {:?} s",
+        network.time_constants()
+    );
     let mut last = (0.0, 0.0, 0.0);
     for amp_mm in [0.25, 0.5, 1.0] {
         x.amp = amp_mm * 1e-3;

@@ -32,7 +32,7 @@
 //! # Domain and accuracy
 //! Air core: the prototype's iron parts raise every inductance (the thesis measured its coils
 //! with the iron, below 5.2 ms). The matrix is evaluated at the static gaps (the coupling changes
-//! with the stroke; at the default 7.5 mm gap a 1 mm stroke changes it by about 2 %). Each mutual
+//! with the stroke; at the default 7.5 mm gap a 1 mm stroke changes it by about 3.5 %). Each mutual
 //! inductance is accurate to 1e-10 relative ([`hevis_magnetics::inductance`]) and costs about a
 //! millisecond: `n (n - 1) / 2` of them per isolator.
 
