@@ -7,23 +7,20 @@
 //! checks the controller (the case it is for, its gains' closed-loop stability), each error
 //! naming the flags it is about.
 
+use crate::coil_table::CoilInputs;
 use crate::controller::{Amplifier, Case, ControllerKind, Gains, Penalty};
 use crate::excitation::{HarmonicBase, RandomBase};
 use crate::friction::Friction;
+use crate::isolator::CurrentLoop;
 use crate::isolator::SeriesSample;
 use crate::isolator::{
     default_pneumatic, HarmonicRunOptions, Isolator, IsolatorParams, DEFAULT_GAUGE_PRESSURE,
     DEFAULT_LOSS_PEAK_HZ,
 };
-use crate::isolator::{Connection, CurrentLoop, StackCoils};
 use crate::linear::{check_controller, passive_transmissibility, periodic_state};
 use crate::stack_force::CurveFit;
 use crate::DynamicsError;
 use hevis_hydraulics::pneumatic::{PneumaticSpringParams, STANDARD_GRAVITY};
-use hevis_magnetics::stack::{StackGeometry, StackMaterials, ThermalSettings};
-use hevis_magnetics::thermal::remanence_factor;
-use hevis_magnetics::winding::MAX_FILL_FACTOR;
-use hevis_model::bounds::{CONDUCTIVITY_S_PER_M, LENGTH_MM};
 use hevis_model::{Choice, Domain, Inputs, Outputs, Status, Study};
 
 /// The base motion of a design point.
@@ -44,7 +41,7 @@ pub struct IsolatorInputs {
     /// accel: T_a, load mass on a moving base (figure 1.5a); force: T_f, top locked to a fixture (figure 1.5b)
     #[input(default = IsolatorParams::default().case)]
     pub case: Case,
-    /// off; accel: pi (eq 5.28), smc (eqs 5.29-5.30); force: pid (eq 5.32), smc (eqs 5.33-5.34), fl (eqs 5.35-5.37)
+    /// off; accel: pi (eq 5.28), smc (eqs 5.29-5.30); force: pid (eq 5.32), smc (eqs 5.33-5.34), fl (eqs 5.35-5.37), smc-bl (boundary layer), smc-st (super-twisting)
     #[input(default = "off")]
     pub controller: ControllerKind,
     /// harmonic: settled first-harmonic ratio at freq_hz; random: RMS ratio under band-limited random base motion
@@ -243,6 +240,18 @@ pub struct IsolatorInputs {
     /// smc force: r4 (V)
     #[input(default = Gains::default().r4)]
     pub r4: f64,
+    /// smc-bl: switching amplitude k (V) outside the boundary layer; surface constant lambda
+    #[input(default = Gains::default().k_bl)]
+    pub k_bl: f64,
+    /// smc-bl: boundary-layer width phi (N); inside it the law is a PI of gain k/phi
+    #[input(default = Gains::default().phi_bl)]
+    pub phi_bl: f64,
+    /// smc-st: super-twisting alpha (V / sqrt(N s)) on sigma = int e dt
+    #[input(default = Gains::default().alpha_st)]
+    pub alpha_st: f64,
+    /// smc-st: super-twisting beta (V/s)
+    #[input(default = Gains::default().beta_st)]
+    pub beta_st: f64,
     /// harmonic: relative change of the first harmonic a settled run allows
     #[input(
         default = HarmonicRunOptions::default().settle_tolerance,
@@ -262,48 +271,9 @@ pub struct IsolatorInputs {
         domain = WHOLE_POSITIVE
     )]
     pub recorded_cycles: usize,
-    /// how the amplifier feeds the stacks' coils: parallel (eq 5.26's k_n coils) or series
-    #[input(default = StackCoils::default().connection)]
-    pub connection: Connection,
-    /// stack coils: magnet share b/a of the radial room a = c - d, in (0, 1) (hevis's stack model, for the coils' circuit and heat)
-    #[input(default = StackCoils::default().geometry.magnet_ratio, domain = Domain::OPEN_UNIT)]
-    pub b_over_a: f64,
-    /// stack coils: bore ratio d/c, in (0, 1)
-    #[input(default = StackCoils::default().geometry.bore_ratio, domain = Domain::OPEN_UNIT)]
-    pub d_over_c: f64,
-    /// stack coils: stack height e (mm)
-    #[input(
-        unit = "mm",
-        default = StackCoils::default().geometry.height,
-        domain = Domain::positive_up_to(LENGTH_MM)
-    )]
-    pub e: f64,
-    /// stack coils: stack outer radius c (mm)
-    #[input(
-        unit = "mm",
-        default = StackCoils::default().geometry.outer_radius,
-        domain = Domain::positive_up_to(LENGTH_MM)
-    )]
-    pub c: f64,
-    /// stack coils: wire gauge (AWG, 0-40; the force law's current is this winding's)
-    #[input(default = StackCoils::default().materials.awg, domain = Domain::closed(0.0, 40.0))]
-    pub awg: f64,
-    /// stack coils: copper fill factor of the coil window
-    #[input(
-        default = StackCoils::default().materials.fill_factor,
-        domain = Domain::open_closed(0.0, MAX_FILL_FACTOR)
-    )]
-    pub fill_factor: f64,
-    /// stack coils: wire conductivity (S/m)
-    #[input(
-        unit = "S/m",
-        default = StackCoils::default().materials.conductivity,
-        domain = Domain::positive_up_to(CONDUCTIVITY_S_PER_M)
-    )]
-    pub conductivity: f64,
-    /// One coil's thermal network.
+    /// The stacks' coils and their thermal network.
     #[input(flatten)]
-    pub thermal: ThermalSettings,
+    pub coils: CoilInputs,
 }
 
 /// What one design point asks for, in library terms.
@@ -401,23 +371,7 @@ impl IsolatorInputs {
             amplifier,
             penalty,
             sample_period: 1.0 / self.sample_rate,
-            coils: StackCoils {
-                geometry: StackGeometry {
-                    outer_radius: self.c,
-                    bore_ratio: self.d_over_c,
-                    magnet_ratio: self.b_over_a,
-                    height: self.e,
-                    iron_ratio: 0.0,
-                },
-                materials: StackMaterials {
-                    awg: self.awg,
-                    fill_factor: self.fill_factor,
-                    conductivity: self.conductivity,
-                    ..StackMaterials::default()
-                },
-                connection: self.connection,
-                thermal: self.thermal,
-            },
+            coils: self.coils.stack_coils(),
             current_loop: self.current_loop,
             ..IsolatorParams::default()
         };
@@ -433,6 +387,10 @@ impl IsolatorInputs {
             lambda: self.lambda,
             r3: self.r3,
             r4: self.r4,
+            k_bl: self.k_bl,
+            phi_bl: self.phi_bl,
+            alpha_st: self.alpha_st,
+            beta_st: self.beta_st,
         };
         Ok(IsolatorPoint {
             params,
@@ -532,6 +490,14 @@ fn gain_flags(kind: ControllerKind, case: Case, f: &IsolatorInputsFlags) -> Stri
         (ControllerKind::Smc, Case::Force) => {
             vec![("--lambda", f.lambda), ("--r3", f.r3), ("--r4", f.r4)]
         }
+        (ControllerKind::SmcBl, _) => {
+            vec![
+                ("--lambda", f.lambda),
+                ("--k-bl", f.k_bl),
+                ("--phi-bl", f.phi_bl),
+            ]
+        }
+        (ControllerKind::SmcSt, _) => vec![("--alpha-st", f.alpha_st), ("--beta-st", f.beta_st)],
         (ControllerKind::Pid, _) | (ControllerKind::Fl, _) => {
             vec![("--kp-f", f.kp_f), ("--ki-f", f.ki_f), ("--kd-f", f.kd_f)]
         }
@@ -685,30 +651,20 @@ impl IsolatorStudy {
 
 /// The coils' circuit and thermal columns of a point whose run gave `out.current_rms`.
 fn coil_outputs(iso: &Isolator, out: &mut IsolatorOutputs) -> Result<(), DynamicsError> {
-    let circuit = iso.coil_circuit()?;
-    out.turns = circuit.turns;
-    out.coil_resistance = circuit.coil_resistance;
-    out.coil_inductance = circuit.self_inductance();
-    out.coupling_adjacent = circuit.adjacent_coupling();
-    out.coupling_next = circuit.next_coupling();
-    out.equivalent_inductance = circuit.equivalent_inductance;
-    out.equivalent_resistance = circuit.equivalent_resistance;
-    out.coil_time_constant = circuit.time_constant;
-    let network = iso.thermal_network();
-    let r20 = circuit.coil_resistance;
-    let hot = network.steady(out.current_rms, r20);
-    out.coil_temperature = hot.map(|s| s.winding);
-    out.coil_resistance_hot = hot.map(|s| s.resistance);
-    let limit = iso.params().coils.thermal.winding_limit;
-    let continuous = network.continuous_current(r20, limit);
-    out.continuous_current = continuous;
-    let housing = network.steady(continuous, r20).map_or(limit, |s| s.housing);
-    let stacks = iso.params().stacks;
-    let gain = iso
-        .params()
-        .force_model
-        .current_gain(iso.static_gaps()[stacks - 2]);
-    out.force_variation_continuous = 2.0 * gain * remanence_factor(housing) * continuous;
+    let r = iso.coil_report(out.current_rms)?;
+    let c = &r.circuit;
+    out.turns = c.turns;
+    out.coil_resistance = c.coil_resistance;
+    out.coil_inductance = c.self_inductance();
+    out.coupling_adjacent = c.adjacent_coupling();
+    out.coupling_next = c.next_coupling();
+    out.equivalent_inductance = c.equivalent_inductance;
+    out.equivalent_resistance = c.equivalent_resistance;
+    out.coil_time_constant = c.time_constant;
+    out.coil_temperature = r.steady.map(|s| s.winding);
+    out.coil_resistance_hot = r.steady.map(|s| s.resistance);
+    out.continuous_current = r.continuous_current;
+    out.force_variation_continuous = r.force_variation_continuous;
     Ok(())
 }
 
@@ -762,7 +718,7 @@ mod tests {
     #[test]
     fn the_table_is_consistent_and_its_defaults_are_the_librarys() {
         hevis_model::validate(hevis_model::model(IsolatorStudy).as_ref()).unwrap();
-        assert_eq!(IsolatorInputs::LEN, 65);
+        assert_eq!(IsolatorInputs::LEN, 69);
         assert_eq!(IsolatorOutputs::TABLE.len(), 25);
         let row = hevis_model::default_row(IsolatorInputs::table()).expect("constant defaults");
         let x = IsolatorInputs::from_row(&row);
