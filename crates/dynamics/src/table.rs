@@ -427,6 +427,13 @@ impl IsolatorPoint {
                 "--load-kg {} --stack-mass-kg {} --locked-gap-mm {} (and the force law, pressure): no static equilibrium: {why}",
                 flags.load_kg, flags.stack_mass_kg, flags.locked_gap_mm
             ),
+            DynamicsError::Stack(why) => {
+                let c = &flags.coils;
+                format!(
+                    "--awg {} --fill-factor {} --e-mm {} --c-mm {} --b-over-a {} --d-over-c {} (the stacks' coils): {why}",
+                    c.awg, c.fill_factor, c.e_mm, c.c_mm, c.b_over_a, c.d_over_c
+                )
+            }
             other => other.to_string(),
         })?;
         let controller = iso.controller(self.kind, &self.gains).map_err(|e| {
