@@ -27,6 +27,7 @@
 #![deny(missing_docs)]
 
 pub mod air_spring;
+pub mod coil_table;
 pub mod controller;
 pub mod electromagnetic;
 pub mod error;

@@ -7,9 +7,11 @@
 //! checks the controller (the case it is for, its gains' closed-loop stability), each error
 //! naming the flags it is about.
 
+use crate::coil_table::CoilInputs;
 use crate::controller::{Amplifier, Case, ControllerKind, Gains, Penalty};
 use crate::excitation::{HarmonicBase, RandomBase};
 use crate::friction::Friction;
+use crate::isolator::CurrentLoop;
 use crate::isolator::SeriesSample;
 use crate::isolator::{
     default_pneumatic, HarmonicRunOptions, Isolator, IsolatorParams, DEFAULT_GAUGE_PRESSURE,
@@ -189,6 +191,9 @@ pub struct IsolatorInputs {
         domain = Domain::NON_NEGATIVE
     )]
     pub amp_tau: f64,
+    /// given: the current loop's time constant is --amp-tau-ms; coils: L/R of the stacks' coils at the static gaps (replaces --amp-tau-ms)
+    #[input(default = IsolatorParams::default().current_loop)]
+    pub current_loop: CurrentLoop,
     /// penalty gain k_pe of eq 5.27 (V/mm)
     #[input(unit = "V/mm", default = Penalty::default().gain(), domain = Domain::NON_NEGATIVE)]
     pub kpe: f64,
@@ -266,6 +271,9 @@ pub struct IsolatorInputs {
         domain = WHOLE_POSITIVE
     )]
     pub recorded_cycles: usize,
+    /// The stacks' coils and their thermal network.
+    #[input(flatten)]
+    pub coils: CoilInputs,
 }
 
 /// What one design point asks for, in library terms.
@@ -363,6 +371,8 @@ impl IsolatorInputs {
             amplifier,
             penalty,
             sample_period: 1.0 / self.sample_rate,
+            coils: self.coils.stack_coils(),
+            current_loop: self.current_loop,
             ..IsolatorParams::default()
         };
         let gains = Gains {
@@ -417,6 +427,13 @@ impl IsolatorPoint {
                 "--load-kg {} --stack-mass-kg {} --locked-gap-mm {} (and the force law, pressure): no static equilibrium: {why}",
                 flags.load_kg, flags.stack_mass_kg, flags.locked_gap_mm
             ),
+            DynamicsError::Stack(why) => {
+                let c = &flags.coils;
+                format!(
+                    "--awg {} --fill-factor {} --e-mm {} --c-mm {} --b-over-a {} --d-over-c {} (the stacks' coils): {why}",
+                    c.awg, c.fill_factor, c.e_mm, c.c_mm, c.b_over_a, c.d_over_c
+                )
+            }
             other => other.to_string(),
         })?;
         let controller = iso.controller(self.kind, &self.gains).map_err(|e| {
@@ -537,6 +554,39 @@ pub struct IsolatorOutputs {
     /// harmonic: simulated time before recording
     #[output(unit = "s")]
     pub settle_time: Option<f64>,
+    /// turns of one stack coil
+    pub turns: f64,
+    /// resistance of one coil at 20 C
+    #[output(unit = "ohm")]
+    pub coil_resistance: f64,
+    /// air-core self-inductance of one coil
+    #[output(unit = "H")]
+    pub coil_inductance: f64,
+    /// largest |coupling coefficient| of neighbouring coils at the static gaps (their fluxes oppose)
+    pub coupling_adjacent: f64,
+    /// largest |coupling coefficient| of coils two apart (empty for 2 stacks)
+    pub coupling_next: Option<f64>,
+    /// inductance the amplifier sees (--connection)
+    #[output(unit = "H")]
+    pub equivalent_inductance: f64,
+    /// resistance the amplifier sees at 20 C
+    #[output(unit = "ohm")]
+    pub equivalent_resistance: f64,
+    /// L/R of the coils' equivalent circuit, the current loop of --current-loop coils
+    #[output(unit = "ms")]
+    pub coil_time_constant: f64,
+    /// steady winding temperature at current_rms_A, resistance following it (empty: thermal runaway)
+    #[output(unit = "C", name = "coil_temperature_C")]
+    pub coil_temperature: Option<f64>,
+    /// resistance of one coil at coil_temperature_C
+    #[output(unit = "ohm")]
+    pub coil_resistance_hot: Option<f64>,
+    /// coil current whose steady winding temperature is winding_limit_C
+    #[output(unit = "A")]
+    pub continuous_current: f64,
+    /// 2 F_e2(z) I_c at the top pair's static gap, the current gain scaled by the remanence at the housing temperature (-0.12 %/K)
+    #[output(unit = "N")]
+    pub force_variation_continuous: f64,
 }
 
 /// The isolator model.
@@ -601,8 +651,28 @@ impl IsolatorStudy {
             }
         }
         out.reduction_pct = 100.0 * (1.0 - out.transmissibility / out.transmissibility_off);
+        coil_outputs(iso, out)?;
         Ok(status)
     }
+}
+
+/// The coils' circuit and thermal columns of a point whose run gave `out.current_rms`.
+fn coil_outputs(iso: &Isolator, out: &mut IsolatorOutputs) -> Result<(), DynamicsError> {
+    let r = iso.coil_report(out.current_rms)?;
+    let c = &r.circuit;
+    out.turns = c.turns;
+    out.coil_resistance = c.coil_resistance;
+    out.coil_inductance = c.self_inductance();
+    out.coupling_adjacent = c.adjacent_coupling();
+    out.coupling_next = c.next_coupling();
+    out.equivalent_inductance = c.equivalent_inductance;
+    out.equivalent_resistance = c.equivalent_resistance;
+    out.coil_time_constant = c.time_constant;
+    out.coil_temperature = r.steady.map(|s| s.winding);
+    out.coil_resistance_hot = r.steady.map(|s| s.resistance);
+    out.continuous_current = r.continuous_current;
+    out.force_variation_continuous = r.force_variation_continuous;
+    Ok(())
 }
 
 impl Study for IsolatorStudy {
@@ -655,8 +725,8 @@ mod tests {
     #[test]
     fn the_table_is_consistent_and_its_defaults_are_the_librarys() {
         hevis_model::validate(hevis_model::model(IsolatorStudy).as_ref()).unwrap();
-        assert_eq!(IsolatorInputs::LEN, 56);
-        assert_eq!(IsolatorOutputs::TABLE.len(), 13);
+        assert_eq!(IsolatorInputs::LEN, 69);
+        assert_eq!(IsolatorOutputs::TABLE.len(), 25);
         let row = hevis_model::default_row(IsolatorInputs::table()).expect("constant defaults");
         let x = IsolatorInputs::from_row(&row);
         let point = x.point(&IsolatorInputs::flags(&row)).unwrap();
@@ -680,6 +750,8 @@ mod tests {
         assert_eq!(same_area.amplifier, library.amplifier);
         assert_eq!(same_area.penalty, library.penalty);
         assert_eq!(same_area.sample_period, library.sample_period);
+        assert_eq!(same_area.coils, library.coils);
+        assert_eq!(same_area.current_loop, library.current_loop);
         assert_eq!(point.gains, Gains::default());
         assert_eq!(point.options, HarmonicRunOptions::default());
     }

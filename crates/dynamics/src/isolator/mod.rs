@@ -65,6 +65,9 @@
 //!
 //! # Layout
 //! - `params`: [`IsolatorParams`] and the default pneumatic spring;
+//! - `coils`: the stacks' coils, their inductance matrix, connection, current-loop time constant
+//!   and thermal network ([`coils::StackCoils`]);
+//! - `limits`: what the coils allow at a run's current ([`Isolator::coil_report`]);
 //! - `plant`: [`Isolator`], its equilibrium, state derivatives, measurement and controllers;
 //! - `simulation`: the sampled loop stepped by RK4, and time series;
 //! - `response`: harmonic and random responses ([`Isolator::harmonic_response`],
@@ -77,11 +80,15 @@
 //! [`Case::Force`]: crate::Case::Force
 //! [`CurveFit::gap_for_force`]: crate::stack_force::CurveFit::gap_for_force
 
+pub mod coils;
+mod limits;
 pub(crate) mod params;
 pub(crate) mod plant;
 mod response;
 mod simulation;
 
+pub use coils::{CoilCircuit, Connection, CurrentLoop, StackCoils};
+pub use limits::CoilReport;
 pub use params::{default_pneumatic, IsolatorParams, DEFAULT_GAUGE_PRESSURE, DEFAULT_LOSS_PEAK_HZ};
 pub use plant::{case_name, Isolator, PlantOutputs, MAX_STACKS};
 pub use response::{
