@@ -61,6 +61,42 @@ impl Default for MagnetGrade {
     }
 }
 
+/// The demagnetisation flags every magnet model's table offers (`--demag-samples`,
+/// `--coercivity-kA-per-m`, `--coercivity-coefficient-pct-per-K`), declared once here and
+/// spliced into the stack's and the damper's inputs; the defaults are [`MagnetGrade::n42`].
+#[derive(Clone, Copy, Debug, PartialEq, hevis_model::Inputs)]
+pub struct DemagSettings {
+    /// samples across and along the magnet (n x n Gauss nodes) for demag_margin_kA_per_m; 0 = not computed (n = 6 costs about 50 us a point)
+    #[input(default = "0", domain = hevis_model::Domain::closed(0.0, 64.0).integers())]
+    pub demag_samples: usize,
+    /// intrinsic coercivity H_cJ of the magnets at 20 C (kA/m; 955 = N42's minimum)
+    #[input(
+        unit = "kA/m",
+        name = "coercivity_kA_per_m",
+        default = MagnetGrade::n42().coercivity / 1e3,
+        domain = hevis_model::Domain::positive_up_to(1e6)
+    )]
+    pub coercivity: f64,
+    /// temperature coefficient of H_cJ (%/K; N42 about -0.6)
+    #[input(
+        unit = "%/K",
+        name = "coercivity_coefficient_pct_per_K",
+        default = MagnetGrade::n42().coercivity_coefficient * 100.0,
+        domain = hevis_model::Domain::closed(-10.0, 10.0)
+    )]
+    pub coercivity_coefficient: f64,
+}
+
+impl DemagSettings {
+    /// The grade these settings describe (SI).
+    pub fn grade(&self) -> MagnetGrade {
+        MagnetGrade {
+            coercivity: self.coercivity * 1e3,
+            coercivity_coefficient: self.coercivity_coefficient / 100.0,
+        }
+    }
+}
+
 /// The reverse field `H_rev = -H_z sign(J)` (A/m) at `(r, z)` inside `magnet` (one of
 /// `bodies`, which hold every source, the magnet included), thick coils integrated by `rule`.
 pub fn reverse_field_at(

@@ -61,6 +61,70 @@ pub const DEFAULT_HEAT_TRANSFER: f64 = 25.0;
 /// Default effective thermal conductivity of a winding across its layers (W/(m K)).
 pub const DEFAULT_WINDING_CONDUCTIVITY: f64 = 0.8;
 
+/// Upper bound of a temperature flag (C).
+const TEMPERATURE_C: f64 = 10_000.0;
+/// Upper bound of a heat-transfer or conductivity flag.
+const HEAT_TRANSFER_W_PER_M2_K: f64 = 1e6;
+
+/// The thermal flags every coil model's table offers (`--ambient-C`, `--winding-limit-C`,
+/// `--heat-transfer-W-per-m2-K`, `--winding-conductivity-W-per-m-K`), declared once here and
+/// spliced into the stack's and the damper's inputs; the defaults are this module's constants.
+#[derive(Clone, Copy, Debug, PartialEq, hevis_model::Inputs)]
+pub struct ThermalSettings {
+    /// ambient temperature of the thermal network (C)
+    #[input(unit = "C", name = "ambient_C", default = DEFAULT_AMBIENT_C, domain = hevis_model::Domain::closed(-273.0, TEMPERATURE_C))]
+    pub ambient: f64,
+    /// winding temperature limit for continuous_current_A (C; 155 = insulation class F)
+    #[input(unit = "C", name = "winding_limit_C", default = DEFAULT_LIMIT_C, domain = hevis_model::Domain::closed(-273.0, TEMPERATURE_C))]
+    pub winding_limit: f64,
+    /// convective coefficient h of the machine's outer cylinder, housing to ambient (W/(m2 K); 25: free convection ends, forced begins, Incropera table 1.1)
+    #[input(
+        unit = "W/(m2 K)",
+        name = "heat_transfer_W_per_m2_K",
+        default = DEFAULT_HEAT_TRANSFER,
+        domain = hevis_model::Domain::positive_up_to(HEAT_TRANSFER_W_PER_M2_K)
+    )]
+    pub heat_transfer: f64,
+    /// effective thermal conductivity of the winding across its layers, winding to housing (W/(m K); 0.8 is typical of an impregnated round-wire coil)
+    #[input(
+        unit = "W/(m K)",
+        name = "winding_conductivity_W_per_m_K",
+        default = DEFAULT_WINDING_CONDUCTIVITY,
+        domain = hevis_model::Domain::positive_up_to(HEAT_TRANSFER_W_PER_M2_K)
+    )]
+    pub winding_conductivity: f64,
+}
+
+impl ThermalSettings {
+    /// The network of an annular winding `r_inner..r_outer`, `length` long, in a housing
+    /// whose outer cylinder of radius `r_housing` is cooled over the same length: radial
+    /// conduction across the winding ([`winding_conduction_resistance`], adiabatic bore), then
+    /// convection ([`convective_resistance`] over `2 pi r_housing length`); no capacities.
+    pub fn network(
+        &self,
+        r_inner: f64,
+        r_outer: f64,
+        r_housing: f64,
+        length: f64,
+    ) -> ThermalNetwork {
+        ThermalNetwork {
+            winding_to_housing: winding_conduction_resistance(
+                r_inner,
+                r_outer,
+                length,
+                self.winding_conductivity,
+            ),
+            housing_to_ambient: convective_resistance(
+                self.heat_transfer,
+                core::f64::consts::TAU * r_housing * length,
+            ),
+            winding_capacity: 0.0,
+            housing_capacity: 0.0,
+            ambient: self.ambient,
+        }
+    }
+}
+
 /// The two-node network of one coil (see the module documentation).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ThermalNetwork {

@@ -205,53 +205,13 @@ pub struct StackInputs {
     /// search the equilibrium gap by finite elements (fem; one field solution per step, about +5 s)
     #[input(default = "off", methods = "fem")]
     pub fem_equilibrium: bool,
-    /// ambient temperature of the thermal network (C)
-    #[input(unit = "C", name = "ambient_C", default = thermal::DEFAULT_AMBIENT_C, domain = Domain::closed(-273.0, TEMPERATURE_C))]
-    pub ambient: f64,
-    /// winding temperature limit for continuous_current_A (C; 155 = insulation class F)
-    #[input(unit = "C", name = "winding_limit_C", default = thermal::DEFAULT_LIMIT_C, domain = Domain::closed(-273.0, TEMPERATURE_C))]
-    pub winding_limit: f64,
-    /// convective coefficient h of the stack's outer cylinder, housing to ambient (W/(m2 K); 25: free convection ends, forced begins, Incropera table 1.1)
-    #[input(
-        unit = "W/(m2 K)",
-        name = "heat_transfer_W_per_m2_K",
-        default = thermal::DEFAULT_HEAT_TRANSFER,
-        domain = Domain::positive_up_to(HEAT_TRANSFER_W_PER_M2_K)
-    )]
-    pub heat_transfer: f64,
-    /// effective thermal conductivity of the winding across its layers, winding to housing (W/(m K); 0.8 is typical of an impregnated round-wire coil)
-    #[input(
-        unit = "W/(m K)",
-        name = "winding_conductivity_W_per_m_K",
-        default = thermal::DEFAULT_WINDING_CONDUCTIVITY,
-        domain = Domain::positive_up_to(HEAT_TRANSFER_W_PER_M2_K)
-    )]
-    pub winding_conductivity: f64,
-    /// samples across and along the magnet (n x n Gauss nodes) for demag_margin_kA_per_m; 0 = not computed (n = 6 costs about 50 us a point)
-    #[input(default = "0", domain = Domain::closed(0.0, 64.0).integers())]
-    pub demag_samples: usize,
-    /// intrinsic coercivity H_cJ of the magnets at 20 C (kA/m; 955 = N42's minimum)
-    #[input(
-        unit = "kA/m",
-        name = "coercivity_kA_per_m",
-        default = demag::MagnetGrade::n42().coercivity / 1e3,
-        domain = Domain::positive_up_to(1e6)
-    )]
-    pub coercivity: f64,
-    /// temperature coefficient of H_cJ (%/K; N42 about -0.6)
-    #[input(
-        unit = "%/K",
-        name = "coercivity_coefficient_pct_per_K",
-        default = demag::MagnetGrade::n42().coercivity_coefficient * 100.0,
-        domain = Domain::closed(-10.0, 10.0)
-    )]
-    pub coercivity_coefficient: f64,
+    /// The thermal network's flags (`--ambient-C`, `--winding-limit-C`, ...).
+    #[input(flatten)]
+    pub thermal: thermal::ThermalSettings,
+    /// The demagnetisation check's flags (`--demag-samples`, `--coercivity-kA-per-m`, ...).
+    #[input(flatten)]
+    pub demag: demag::DemagSettings,
 }
-
-/// Upper bound of a temperature flag (C).
-const TEMPERATURE_C: f64 = 10_000.0;
-/// Upper bound of a heat-transfer or conductivity flag.
-const HEAT_TRANSFER_W_PER_M2_K: f64 = 1e6;
 
 impl StackInputs {
     /// One coil's thermal network (see [`crate::thermal`]): radial conduction across the
@@ -259,21 +219,12 @@ impl StackInputs {
     pub fn thermal_network(&self) -> thermal::ThermalNetwork {
         let (design, _) = self.design();
         let g = &design.geometry;
-        thermal::ThermalNetwork {
-            winding_to_housing: thermal::winding_conduction_resistance(
-                g.magnet_outer_radius(),
-                g.outer_radius,
-                g.height,
-                self.winding_conductivity,
-            ),
-            housing_to_ambient: thermal::convective_resistance(
-                self.heat_transfer,
-                core::f64::consts::TAU * g.outer_radius * g.height,
-            ),
-            winding_capacity: 0.0,
-            housing_capacity: 0.0,
-            ambient: self.ambient,
-        }
+        self.thermal.network(
+            g.magnet_outer_radius(),
+            g.outer_radius,
+            g.outer_radius,
+            g.height,
+        )
     }
 }
 
@@ -503,29 +454,26 @@ impl Study for StackStudy {
         // F(+I) - F(-I) = 2 k1 I, and k1 (magnet-coil) scales with the remanence.
         out.force_variation_hot =
             hot.map(|s| 2.0 * p.k1 * thermal::remanence_factor(s.housing) * x.imax);
-        let continuous = network.continuous_current(p.coil_resistance, x.winding_limit);
+        let continuous = network.continuous_current(p.coil_resistance, x.thermal.winding_limit);
         out.continuous_current = continuous;
         let housing = network
             .steady(continuous, p.coil_resistance)
-            .map_or(x.winding_limit, |s| s.housing);
+            .map_or(x.thermal.winding_limit, |s| s.housing);
         out.force_variation_continuous =
             2.0 * p.k1 * thermal::remanence_factor(housing) * continuous;
-        if x.demag_samples > 0 {
+        if x.demag.demag_samples > 0 {
             let rule = crate::quadrature::shared_rule(x.coil_order);
             match super::pair::StackPair::new(design.geometry, design.materials, rule) {
                 Ok(pair) => {
                     let bodies = pair.bodies(x.gap, -x.imax);
                     if let Body::Magnet(magnet) = bodies[0] {
-                        let grade = demag::MagnetGrade {
-                            coercivity: x.coercivity * 1e3,
-                            coercivity_coefficient: x.coercivity_coefficient / 100.0,
-                        };
+                        let grade = x.demag.grade();
                         let margin = demag::demag_margin(
                             &grade,
                             housing,
                             &magnet,
                             &bodies,
-                            x.demag_samples,
+                            x.demag.demag_samples,
                             rule,
                         );
                         out.demag_margin = Some(margin / 1e3);

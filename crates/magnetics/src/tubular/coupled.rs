@@ -270,6 +270,10 @@ pub fn small_stroke(
         osc = osc.add(ib.mul(ib).scale(0.5 * r_ext));
     }
     let p_cu: f64 = (0..coils).map(|k| 0.5 * r * current(&c, k).norm_sq()).sum();
+    let coil_amplitude = (0..coils)
+        .map(|k| current(&c, k).norm_sq())
+        .fold(0.0, f64::max)
+        .sqrt();
     let damping_peak = d.norm_sq().sqrt();
     let total = p_load + p_cu;
     Ok((
@@ -281,6 +285,8 @@ pub fn small_stroke(
             power_load_rms: (p_load * p_load + 0.5 * osc.norm_sq()).sqrt(),
             power_copper_mean: p_cu,
             efficiency: if total > 0.0 { p_load / total } else { 0.0 },
+            coil_current_rms: coil_amplitude * core::f64::consts::FRAC_1_SQRT_2,
+            coil_current_peak: coil_amplitude,
         },
         short.norm_sq().sqrt(),
     ))

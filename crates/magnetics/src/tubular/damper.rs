@@ -361,6 +361,10 @@ pub struct Evaluation {
     pub copper_loss_w: f64,
     /// Load power over total electrical power.
     pub efficiency: f64,
+    /// RMS current of the most loaded coil (A).
+    pub coil_current_rms_a: f64,
+    /// Peak current of the most loaded coil (A).
+    pub coil_current_peak_a: f64,
     /// `L / R` of one coil (s).
     pub alpha_s: f64,
     /// Conductor-tube flux density (T).
@@ -373,7 +377,7 @@ pub struct Evaluation {
 
 impl Evaluation {
     /// Every figure with the name of its sweep column.
-    pub fn named(&self) -> [(&'static str, f64); 18] {
+    pub fn named(&self) -> [(&'static str, f64); 20] {
         [
             ("bm_T", self.bm_t),
             ("flux_per_pitch_Wb_per_m", self.flux_per_pitch_wb_per_m),
@@ -389,6 +393,8 @@ impl Evaluation {
             ("power_rms_W", self.power_rms_w),
             ("copper_loss_W", self.copper_loss_w),
             ("efficiency", self.efficiency),
+            ("coil_current_rms_A", self.coil_current_rms_a),
+            ("coil_current_peak_A", self.coil_current_peak_a),
             ("alpha_s", self.alpha_s),
             ("tube_flux_density_T", self.tube_flux_density_t),
             ("pole_flux_density_T", self.pole_flux_density_t),
@@ -421,35 +427,7 @@ pub fn evaluate_with(
     excitation.validate()?;
     let machine = design.build()?;
     let omega = excitation.omega();
-    let (performance, damping_short) = match model {
-        Model::Lumped => machine.small_stroke(
-            excitation.connection,
-            excitation.load_resistance,
-            omega,
-            excitation.amplitude,
-        ),
-        Model::Coupled => {
-            let coupling = coupled::coil_coupling(&machine)?;
-            let matrix = coupled::inductance_matrix(&machine, &coupling);
-            coupled::small_stroke_at_mean(
-                &machine,
-                &matrix,
-                excitation.connection,
-                excitation.load_resistance,
-                omega,
-                excitation.amplitude,
-            )?
-        }
-        Model::Dynamic(options) => dynamic::simulate(
-            &machine,
-            excitation.connection,
-            excitation.load_resistance,
-            excitation.frequency,
-            excitation.amplitude,
-            &options,
-            workspace,
-        )?,
-    };
+    let (performance, damping_short) = perform(&machine, excitation, model, None, workspace)?;
     let evaluation = Evaluation {
         bm_t: machine.circuit.magnet_flux_density,
         flux_per_pitch_wb_per_m: machine.circuit.flux_per_pitch,
@@ -465,6 +443,8 @@ pub fn evaluate_with(
         power_rms_w: performance.power_load_rms,
         copper_loss_w: performance.power_copper_mean,
         efficiency: performance.efficiency,
+        coil_current_rms_a: performance.coil_current_rms,
+        coil_current_peak_a: performance.coil_current_peak,
         alpha_s: machine.coil_inductance / machine.coil_resistance,
         tube_flux_density_t: machine.circuit.tube_flux_density,
         pole_flux_density_t: machine.circuit.pole_flux_density_max,
@@ -476,4 +456,55 @@ pub fn evaluate_with(
         return Err(DamperError::NotFinite { column, value });
     }
     Ok(evaluation)
+}
+
+/// Force and power of the built `machine` under `excitation` by `model` (the excitation is
+/// taken as validated); also `F_max / v_max` with the loads shorted. The coupled model needs
+/// the coils' air-core coupling coefficients ([`coupled::coil_coupling`]), which depend on the
+/// coil geometry alone: pass them to reuse them across evaluations of one geometry, or `None`
+/// to compute them here.
+pub fn perform(
+    machine: &Machine,
+    excitation: &Excitation,
+    model: Model,
+    coupling: Option<&[f64]>,
+    workspace: &mut Workspace,
+) -> Result<(super::machine::Performance, f64), DamperError> {
+    let omega = excitation.omega();
+    match model {
+        Model::Lumped => Ok(machine.small_stroke(
+            excitation.connection,
+            excitation.load_resistance,
+            omega,
+            excitation.amplitude,
+        )),
+        Model::Coupled => {
+            let computed;
+            let coupling = match coupling {
+                Some(c) => c,
+                None => {
+                    computed = coupled::coil_coupling(machine)?;
+                    &computed
+                }
+            };
+            let matrix = coupled::inductance_matrix(machine, coupling);
+            coupled::small_stroke_at_mean(
+                machine,
+                &matrix,
+                excitation.connection,
+                excitation.load_resistance,
+                omega,
+                excitation.amplitude,
+            )
+        }
+        Model::Dynamic(options) => dynamic::simulate(
+            machine,
+            excitation.connection,
+            excitation.load_resistance,
+            excitation.frequency,
+            excitation.amplitude,
+            &options,
+            workspace,
+        ),
+    }
 }

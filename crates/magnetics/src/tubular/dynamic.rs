@@ -276,6 +276,12 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
     ws.states.clear();
     ws.states.resize(steps * m, 0.0);
     let total_steps = steps * cycles;
+    // Coil currents: channel c for the standard and star connections' coils; the delta's
+    // windings carry their differential channel plus the circulating one (the last).
+    let groups = ch.differential;
+    let circulating = (m > groups).then_some(groups);
+    let mut coil_square = [0.0; MAX_CHANNELS];
+    let mut coil_peak = 0.0f64;
     for n in 0..total_steps {
         let idx = n % steps;
         let row = table_row(idx, steps);
@@ -291,6 +297,12 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
         }
         // Sample at step n, then step to n + 1, in one pass over the channels.
         let (mut force, mut p_load, mut p_cu) = (0.0, 0.0, 0.0);
+        let loop_current = circulating.map_or(0.0, |c| current[c]);
+        for (c, square) in coil_square[..groups].iter_mut().enumerate() {
+            let i = current[c] + loop_current;
+            *square += i * i;
+            coil_peak = coil_peak.max(i.abs());
+        }
         for c in 0..m {
             let i = current[c];
             force += i * k_row[c];
@@ -334,6 +346,12 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
         power_load_rms: (sum_load2 / count).sqrt(),
         power_copper_mean: p_cu,
         efficiency: if total > 0.0 { p_load / total } else { 0.0 },
+        coil_current_rms: (coil_square[..groups]
+            .iter()
+            .fold(0.0, |a: f64, &b| a.max(b))
+            / count)
+            .sqrt(),
+        coil_current_peak: coil_peak,
     }
 }
 

@@ -139,6 +139,10 @@ pub struct Performance {
     pub power_copper_mean: f64,
     /// `P_load / (P_load + P_copper)`; 0 when no power flows.
     pub efficiency: f64,
+    /// RMS current of the most loaded coil (A): the one the thermal network heats most.
+    pub coil_current_rms: f64,
+    /// Peak current of the most loaded coil (A; the dynamic model's largest sample).
+    pub coil_current_peak: f64,
 }
 
 impl Machine {
@@ -257,6 +261,24 @@ impl Machine {
         // RMS = P sqrt(3/2).
         let power_rms = p_load * 1.5f64.sqrt();
         let damping_peak = (f_re * f_re + f_im * f_im).sqrt();
+        // The most loaded coil: standard, coil k carries channel k; star, every coil of phase p
+        // carries channel p; delta, the winding of phase p carries I_p + I_0 (the
+        // circulating current), phasors of different impedances.
+        let (z_re, z_im) = (r_total / z2, -x_d / z2);
+        let (o_re, o_im) = (ch.loop_resistance / z2_0, -x_0 / z2_0);
+        let circulating = if ch.count > ch.differential {
+            k[ch.differential]
+        } else {
+            0.0
+        };
+        let coil_amplitude = k[..ch.differential]
+            .iter()
+            .map(|&kc| {
+                let re = kc * z_re + circulating * o_re;
+                let im = kc * z_im + circulating * o_im;
+                re.hypot(im) * v
+            })
+            .fold(0.0, f64::max);
         let total = p_load + p_cu;
         (
             Performance {
@@ -267,6 +289,8 @@ impl Machine {
                 power_load_rms: power_rms,
                 power_copper_mean: p_cu,
                 efficiency: if total > 0.0 { p_load / total } else { 0.0 },
+                coil_current_rms: coil_amplitude * core::f64::consts::FRAC_1_SQRT_2,
+                coil_current_peak: coil_amplitude,
             },
             damping_short,
         )

@@ -41,6 +41,7 @@ pub mod damper;
 pub mod dynamic;
 pub mod electrical;
 pub mod error;
+pub mod limits;
 pub mod linkage;
 pub mod machine;
 pub mod study;

@@ -209,6 +209,8 @@ impl DamperStudy {
                     power_load_rms: e.power_rms_w,
                     power_copper_mean: e.copper_loss_w,
                     efficiency: e.efficiency,
+                    coil_current_rms: e.coil_current_rms_a,
+                    coil_current_peak: e.coil_current_peak_a,
                 },
                 alpha: e.alpha_s,
                 tube_flux_density: e.tube_flux_density_t,

@@ -17,16 +17,19 @@ use std::cell::RefCell;
 
 use super::circuit::MagnetMaterial;
 use super::damper::{
-    Excitation, TubularDamper, PROTOTYPE_COIL_TIME_CONSTANT_S, PROTOTYPE_FILL_FACTOR,
+    Excitation, Model, TubularDamper, PROTOTYPE_COIL_TIME_CONSTANT_S, PROTOTYPE_FILL_FACTOR,
 };
 use super::dynamic::{DynamicOptions, Workspace};
 use super::electrical::InductanceModel;
+use super::limits::limits;
 use super::linkage::FluxProfile;
 use super::machine::Connection;
 use super::study::{DamperMethod, DamperOutcome, DamperStudy};
+use crate::demag::DemagSettings;
 use crate::fem::tubular::TubularFemOptions;
 use crate::fem::FemSettings;
 use crate::materials::{AtanLaw, IronLaw};
+use crate::thermal::ThermalSettings;
 use crate::winding::{TurnsSpec, MAX_FILL_FACTOR};
 use hevis_model::bounds::{
     CONDUCTIVITY_S_PER_M, FLUX_DENSITY_T, FREQUENCY_HZ, LENGTH_MM, RATIO, RESISTANCE_OHM, TIME_S,
@@ -323,6 +326,14 @@ pub struct DamperInputs {
         methods = "fem"
     )]
     pub fem_positions: usize,
+    /// The thermal network's flags (`--ambient-C`, `--winding-limit-C`, ...), shared with the
+    /// stack.
+    #[input(flatten, methods = "lumped,dynamic,coupled")]
+    pub thermal: ThermalSettings,
+    /// The demagnetisation check's flags (`--demag-samples`, `--coercivity-kA-per-m`, ...),
+    /// shared with the stack.
+    #[input(flatten, methods = "lumped,dynamic,coupled")]
+    pub demag: DemagSettings,
 }
 
 impl DamperInputs {
@@ -468,6 +479,55 @@ pub struct DamperOutputs {
     /// Newton steps of the field solution (fem; 1 for linear iron; the most over the solved positions)
     #[output(methods = "fem")]
     pub newton_iterations: Option<usize>,
+    /// RMS current of the most loaded coil, coils at 20 C
+    #[output(unit = "A", name = "coil_current_rms_A")]
+    pub coil_current_rms: Option<f64>,
+    /// steady winding temperature of the most loaded coil at this stroke and load, resistance and remanence following the temperatures (docs/thermal.md; empty: thermal runaway)
+    #[output(
+        unit = "C",
+        name = "coil_temperature_C",
+        methods = "lumped,dynamic,coupled"
+    )]
+    pub coil_temperature: Option<f64>,
+    /// housing (conductor tube) and magnet temperature in that steady state
+    #[output(
+        unit = "C",
+        name = "housing_temperature_C",
+        methods = "lumped,dynamic,coupled"
+    )]
+    pub housing_temperature: Option<f64>,
+    /// RMS current of the most loaded coil in that steady state
+    #[output(
+        unit = "A",
+        name = "coil_current_rms_hot_A",
+        methods = "lumped,dynamic,coupled"
+    )]
+    pub coil_current_rms_hot: Option<f64>,
+    /// resistance of one coil at coil_temperature_C (+0.393 %/K from 20 C)
+    #[output(unit = "ohm", methods = "lumped,dynamic,coupled")]
+    pub coil_resistance_hot: Option<f64>,
+    /// F_max/v_max at --r-ext-ohm in that steady state (magnets' remanence -0.12 %/K at the housing temperature)
+    #[output(unit = "N s/m", methods = "lumped,dynamic,coupled")]
+    pub damping_peak_hot: Option<f64>,
+    /// peak force on the armature in that steady state
+    #[output(unit = "N", methods = "lumped,dynamic,coupled")]
+    pub force_max_hot: Option<f64>,
+    /// current of a coil whose steady winding temperature is winding_limit_C (RMS)
+    #[output(unit = "A", methods = "lumped,dynamic,coupled")]
+    pub continuous_current: Option<f64>,
+    /// velocity amplitude at which the most loaded coil carries continuous_current_A, at this frequency and load, windings at the limit
+    #[output(unit = "m/s", methods = "lumped,dynamic,coupled")]
+    pub velocity_continuous: Option<f64>,
+    /// peak force at velocity_continuous_m_per_s: the continuous force rating
+    #[output(unit = "N", methods = "lumped,dynamic,coupled")]
+    pub force_continuous: Option<f64>,
+    /// H_cJ at housing_temperature_C minus the largest reverse field in the magnets (the circuit's operating point plus every coil's air-core field at the most loaded coil's peak current, opposing; sampled inside, --demag-samples); negative = irreversible loss; empty when not computed
+    #[output(
+        unit = "kA/m",
+        name = "demag_margin_kA_per_m",
+        methods = "lumped,dynamic,coupled"
+    )]
+    pub demag_margin: Option<f64>,
 }
 
 thread_local! {
@@ -549,6 +609,7 @@ impl Study for DamperStudy {
                 out.copper_loss = Some(p.performance.power_copper_mean);
                 out.efficiency = Some(p.performance.efficiency);
                 out.alpha = Some(p.alpha);
+                out.coil_current_rms = Some(p.performance.coil_current_rms);
                 out.tube_flux_density = Some(p.tube_flux_density);
                 out.pole_flux_density = Some(p.pole_flux_density);
                 if let Some(c) = p.circuit {
@@ -563,7 +624,44 @@ impl Study for DamperStudy {
                     out.k_squared_sum = Some(f.k_squared_sum);
                     out.newton_iterations = Some(f.newton_iterations);
                 }
-                Status::Ok
+                let model = match method {
+                    DamperMethod::Lumped => Model::Lumped,
+                    DamperMethod::Dynamic(options) => Model::Dynamic(options),
+                    DamperMethod::Coupled => Model::Coupled,
+                    DamperMethod::Fem { .. } => return Status::Ok,
+                };
+                let found = WORKSPACE.with(|workspace| {
+                    limits(
+                        &design,
+                        &excitation,
+                        model,
+                        &x.thermal,
+                        &x.demag,
+                        &mut workspace.borrow_mut(),
+                    )
+                });
+                let l = match found {
+                    Ok(l) => l,
+                    Err(e) => return Status::Failed(format!("thermal: {e}")),
+                };
+                if let Some(r) = l.rating {
+                    out.continuous_current = Some(r.current);
+                    out.velocity_continuous = Some(r.velocity);
+                    out.force_continuous = Some(r.force);
+                }
+                out.demag_margin = l.demag_margin.map(|m| m / 1e3);
+                match l.hot {
+                    Some(h) => {
+                        out.coil_temperature = Some(h.winding);
+                        out.housing_temperature = Some(h.housing);
+                        out.coil_current_rms_hot = Some(h.performance.coil_current_rms);
+                        out.coil_resistance_hot = Some(h.machine.coil_resistance);
+                        out.damping_peak_hot = Some(h.performance.damping_peak);
+                        out.force_max_hot = Some(h.performance.force_max);
+                        Status::Ok
+                    }
+                    None => Status::Note("thermal_runaway"),
+                }
             }
             Ok(DamperOutcome::WindingDoesNotFit(circuit)) => {
                 out.bm = Some(circuit.magnet_flux_density);
@@ -589,8 +687,8 @@ mod tests {
     #[test]
     fn the_table_is_consistent() {
         hevis_model::validate(hevis_model::model(DamperStudy::new()).as_ref()).unwrap();
-        assert_eq!(DamperInputs::LEN, 38);
-        assert_eq!(DamperOutputs::TABLE.len(), 22);
+        assert_eq!(DamperInputs::LEN, 45);
+        assert_eq!(DamperOutputs::TABLE.len(), 33);
     }
 
     #[test]
