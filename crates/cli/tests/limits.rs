@@ -147,3 +147,171 @@ fn inductance_rejects_bad_coils_with_one_line() {
     );
     usage_error(&["inductance", "--coil", COIL, "--order", "0"], "--order 0");
 }
+
+/// One coil's network of the damper from its geometry (defaults: r_a = 20.4, r_c = 24.27,
+/// r_p = 25.4 mm, coils tau / 3 = 8.4667 mm long, h = 25 W/(m² K), k = 0.8 W/(m K)).
+fn damper_network(h: f64, k: f64) -> (f64, f64) {
+    let (ri, ro, rp, l): (f64, f64, f64, f64) = (20.4e-3, 24.27e-3, 25.4e-3, 25.4e-3 / 3.0);
+    let (a2, b2) = (ri * ri, ro * ro);
+    let w = b2 - a2;
+    let r_wh = (0.25 - a2 / (2.0 * w) + a2 * a2 * (ro / ri).ln() / (w * w))
+        / (2.0 * core::f64::consts::PI * k * l);
+    let r_ha = 1.0 / (h * 2.0 * core::f64::consts::PI * rp * l);
+    (r_wh, r_ha)
+}
+
+#[test]
+fn a_velocity_sweep_of_the_damper_follows_the_thermal_network() {
+    // The prototype shorted at 15 Hz (standard connection, linear iron: the flux, so every
+    // coil's EMF, is proportional to the remanence), stroke amplitudes 0.5-6 mm.
+    let out = stdout_of(&[
+        "sweep",
+        "damper",
+        "--freq-hz",
+        "15",
+        "--amp-mm",
+        "list:0.5,1,2,3.82,6",
+        "--heat-transfer-W-per-m2-K",
+        "25",
+        "--winding-conductivity-W-per-m-K",
+        "0.8",
+        "--ambient-C",
+        "25",
+        "--winding-limit-C",
+        "155",
+        "-q",
+    ]);
+    let (header, rows) = table(&out);
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let f = |row: &[String], name: &str| row[col(name)].parse::<f64>().unwrap();
+    let (r_wh, r_ha) = damper_network(25.0, 0.8);
+    let omega = 2.0 * core::f64::consts::PI * 15.0;
+    let (mut last_t, mut last_ratio) = (25.0, 1.0);
+    assert_eq!(rows.len(), 5);
+    for row in &rows {
+        assert_eq!(row[col("status")], "ok");
+        let r20 = f(row, "coil_resistance_ohm");
+        let x = omega * f(row, "coil_inductance_H");
+        let z = |r: f64| r.hypot(x);
+        let (i_cold, i) = (
+            f(row, "coil_current_rms_A"),
+            f(row, "coil_current_rms_hot_A"),
+        );
+        let t = f(row, "coil_temperature_C");
+        // The network's closed form at the hot current: T = (T_a + g (1 - 20 a)) / (1 - g a).
+        let g = i * i * r20 * (r_wh + r_ha);
+        let want = (25.0 + g * (1.0 - 20.0 * ALPHA)) / (1.0 - g * ALPHA);
+        assert!((t - want).abs() < 1e-9, "{t} vs {want}");
+        let r_hot = r20 * (1.0 + ALPHA * (t - 20.0));
+        assert!((f(row, "coil_resistance_hot_ohm") / r_hot - 1.0).abs() < 1e-12);
+        let housing = 25.0 + i * i * r_hot * r_ha;
+        assert!((f(row, "housing_temperature_C") - housing).abs() < 1e-9);
+        // Shorted, every coil's current is b K v / |R(T) + j X| and the damping b² sum K² / |Z|:
+        // both follow the temperatures from the cold figures.
+        let b = 1.0 + BETA * (housing - 20.0);
+        let ratio = b * z(r20) / z(r_hot);
+        assert!((i / (i_cold * ratio) - 1.0).abs() < 1e-9);
+        let damping = f(row, "damping_peak_N_s_per_m") * b * ratio;
+        assert!((f(row, "damping_peak_hot_N_s_per_m") / damping - 1.0).abs() < 1e-9);
+        let v = omega * f(row, "amp_mm") * 1e-3;
+        assert!((f(row, "force_max_hot_N") / (damping * v) - 1.0).abs() < 1e-9);
+        // Continuous rating: I_c heats the winding to the limit, and at the rated velocity the
+        // most loaded coil, at the limit's temperatures, carries it.
+        let ic = f(row, "continuous_current_A");
+        let p = ic * ic * r20 * (1.0 + ALPHA * (155.0 - 20.0));
+        assert!((25.0 + p * (r_wh + r_ha) - 155.0).abs() < 1e-6);
+        let r_lim = r20 * (1.0 + ALPHA * (155.0 - 20.0));
+        let b_lim = 1.0 + BETA * (25.0 + (155.0 - 25.0) * r_ha / (r_wh + r_ha) - 20.0);
+        let vc = f(row, "velocity_continuous_m_per_s");
+        let i_at_vc = i_cold / v * vc * b_lim * z(r20) / z(r_lim);
+        assert!((i_at_vc / ic - 1.0).abs() < 1e-9);
+        let force = f(row, "damping_peak_N_s_per_m") * b_lim * b_lim * z(r20) / z(r_lim) * vc;
+        assert!((f(row, "force_continuous_N") / force - 1.0).abs() < 1e-9);
+        // Larger strokes: hotter, and the damping coefficient falls.
+        assert!(t > last_t && ratio < last_ratio, "{t} {ratio}");
+        (last_t, last_ratio) = (t, ratio);
+        // Demagnetisation is checked only when asked.
+        assert_eq!(row[col("demag_margin_kA_per_m")], "");
+    }
+}
+
+#[test]
+fn a_damper_driven_past_the_knee_reports_a_negative_margin() {
+    // A hard-cooled winding (so that it survives) at 100 Hz: 5 mm is a working stroke, 50 mm
+    // drives the coils far past the magnets' knee.
+    let out = stdout_of(&[
+        "sweep",
+        "damper",
+        "--freq-hz",
+        "100",
+        "--amp-mm",
+        "list:5,50",
+        "--heat-transfer-W-per-m2-K",
+        "1e5",
+        "--winding-conductivity-W-per-m-K",
+        "100",
+        "--demag-samples",
+        "6",
+        "-q",
+    ]);
+    let (header, rows) = table(&out);
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    let f = |row: &[String], name: &str| row[col(name)].parse::<f64>().unwrap();
+    assert!(f(&rows[0], "demag_margin_kA_per_m") > 0.0);
+    assert!(f(&rows[1], "demag_margin_kA_per_m") < 0.0);
+    // A burning coil has no steady state: the row says so and carries no temperature.
+    let out = stdout_of(&[
+        "sweep",
+        "damper",
+        "--freq-hz",
+        "100",
+        "--amp-mm",
+        "50",
+        "--demag-samples",
+        "6",
+        "-q",
+    ]);
+    let (header, rows) = table(&out);
+    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
+    assert_eq!(rows[0][col("status")], "no_steady_temperature");
+    assert_eq!(rows[0][col("coil_temperature_C")], "");
+    assert_eq!(rows[0][col("demag_margin_kA_per_m")], "");
+}
+
+#[test]
+fn bad_thermal_flags_of_the_damper_are_usage_errors() {
+    for (flag, value, needle) in [
+        (
+            "--winding-conductivity-W-per-m-K",
+            "-1",
+            "winding_conductivity_W_per_m_K must be in (0, 1000000]",
+        ),
+        (
+            "--heat-transfer-W-per-m2-K",
+            "0",
+            "heat_transfer_W_per_m2_K must be in (0, 1000000]",
+        ),
+        (
+            "--ambient-C",
+            "nan",
+            "--ambient-C 'nan': value nan is not finite",
+        ),
+        ("--demag-samples", "65", "demag_samples"),
+        ("--coercivity-kA-per-m", "-5", "coercivity_kA_per_m"),
+    ] {
+        usage_error(&["sweep", "damper", flag, value, "-q"], needle);
+    }
+    // The finite elements do not carry the thermal model.
+    usage_error(
+        &[
+            "sweep",
+            "damper",
+            "--model",
+            "fem",
+            "--ambient-C",
+            "30",
+            "-q",
+        ],
+        "--ambient-C 30: only the lumped and dynamic and coupled models read it",
+    );
+}

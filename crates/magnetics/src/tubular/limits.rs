@@ -25,8 +25,9 @@
 //! (bracketed, bisection when the secant leaves the bracket) to a residual of 1e-11 K; a few evaluations
 //! of the method. For the short circuit the loss falls as the resistance rises (`I ≈ K v / R`),
 //! so the iteration always has a root; a large load makes the loss grow with the resistance,
-//! and when no steady state exists before the magnets' remanence would vanish (thermal
-//! runaway) the result is `None`.
+//! and when no steady state exists with the magnets below their Curie temperature (310 C) and
+//! the copper below its melting point (thermal runaway, or a coil that burns: the sweep's
+//! status `no_steady_temperature`) the result is `None`.
 //!
 //! # Continuous rating
 //! `I_c` is the current whose steady winding temperature is the limit
@@ -66,10 +67,16 @@ use crate::MU0;
 const TOLERANCE_K: f64 = 1e-11;
 /// Most evaluations of the method the fixed point may take.
 const MAX_EVALUATIONS: usize = 200;
-/// The highest magnet temperature modelled (C): where the remanence factor falls to 1 %.
+/// The highest winding temperature modelled (C): copper's melting point.
+const COPPER_MELTING_C: f64 = 1085.0;
+/// The highest magnet temperature modelled (C): sintered NdFeB's Curie temperature (about
+/// 310 C), where the linear remanence law has long stopped holding.
 fn magnet_ceiling() -> f64 {
-    thermal::REFERENCE_C + 0.99 / -thermal::NDFEB_BETA
+    NDFEB_CURIE_C
 }
+
+/// Sintered NdFeB's Curie temperature (C).
+const NDFEB_CURIE_C: f64 = 310.0;
 
 impl Machine {
     /// One coil's thermal network (see the module documentation).
@@ -143,7 +150,9 @@ impl Heated<'_> {
 
     fn state(&self, winding: f64, ws: &mut Workspace) -> Result<Option<HotState>, DamperError> {
         let housing = self.housing(winding);
-        if !(housing <= magnet_ceiling()) || thermal::copper_resistance(1.0, winding) <= 0.0 {
+        if !(housing <= magnet_ceiling() && winding <= COPPER_MELTING_C)
+            || thermal::copper_resistance(1.0, winding) <= 0.0
+        {
             return Ok(None);
         }
         let hot = self
@@ -209,7 +218,9 @@ fn heated<'a>(
 }
 
 /// The steady hot operating point of `design` under `excitation` by `model` (see the module
-/// documentation); `None` when there is no steady state below the magnets' ceiling.
+/// documentation); `None` when there is no steady state with the housing (and the magnets)
+/// below NdFeB's Curie temperature (310 C) and the winding below copper's melting point
+/// (1085 C).
 pub fn hot_operating_point(
     design: &TubularDamper,
     excitation: &Excitation,
@@ -221,7 +232,9 @@ pub fn hot_operating_point(
     let ceiling = {
         // The winding temperature whose housing reaches the magnets' ceiling.
         let n = &h.network;
-        n.ambient + (magnet_ceiling() - n.ambient) * n.total_resistance() / n.housing_to_ambient
+        let magnets = n.ambient
+            + (magnet_ceiling() - n.ambient) * n.total_resistance() / n.housing_to_ambient;
+        magnets.min(COPPER_MELTING_C)
     };
     let mut lo = h.network.ambient;
     let mut hi: Option<f64> = None;
@@ -377,7 +390,7 @@ pub fn demag_margin(
 /// Every limit of one design point.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Limits {
-    /// The hot operating point (`None`: thermal runaway).
+    /// The hot operating point (`None`: no steady temperature, see [`hot_operating_point`]).
     pub hot: Option<HotState>,
     /// The continuous rating (`None`: no state at the limit, or no current).
     pub rating: Option<ContinuousRating>,

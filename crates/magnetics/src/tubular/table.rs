@@ -482,7 +482,7 @@ pub struct DamperOutputs {
     /// RMS current of the most loaded coil, coils at 20 C
     #[output(unit = "A", name = "coil_current_rms_A")]
     pub coil_current_rms: Option<f64>,
-    /// steady winding temperature of the most loaded coil at this stroke and load, resistance and remanence following the temperatures (docs/thermal.md; empty: thermal runaway)
+    /// steady winding temperature of the most loaded coil at this stroke and load, resistance and remanence following the temperatures (docs/thermal.md; empty: no steady state below 310 C in the magnets and 1085 C in the copper)
     #[output(
         unit = "C",
         name = "coil_temperature_C",
@@ -660,7 +660,7 @@ impl Study for DamperStudy {
                         out.force_max_hot = Some(h.performance.force_max);
                         Status::Ok
                     }
-                    None => Status::Note("thermal_runaway"),
+                    None => Status::Note("no_steady_temperature"),
                 }
             }
             Ok(DamperOutcome::WindingDoesNotFit(circuit)) => {
