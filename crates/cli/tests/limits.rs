@@ -19,9 +19,40 @@ fn table(text: &str) -> (Vec<String>, Vec<Vec<String>>) {
     (header, rows)
 }
 
+/// The thermal flags both sweeps are run with: the defaults, spelled out.
+const NETWORK_FLAGS: [&str; 8] = [
+    "--heat-transfer-W-per-m2-K",
+    "25",
+    "--winding-conductivity-W-per-m-K",
+    "0.8",
+    "--ambient-C",
+    "25",
+    "--winding-limit-C",
+    "155",
+];
+
+/// `hevis` with `args`, then `NETWORK_FLAGS` and `-q`: the table, and a cell as a number.
+fn sweep_table(args: &[&str]) -> (Vec<String>, Vec<Vec<String>>) {
+    let mut all = args.to_vec();
+    all.extend_from_slice(&NETWORK_FLAGS);
+    all.push("-q");
+    table(&stdout_of(&all))
+}
+
+/// The network of an annular winding `ri..ro`, `l` long, of conductivity `k`, cooled at `h`
+/// from the cylinder of radius `rc` over the same length: `(R_wh, R_ha)` by hand.
+fn network(ri: f64, ro: f64, rc: f64, l: f64, k: f64, h: f64) -> (f64, f64) {
+    let (a2, b2) = (ri * ri, ro * ro);
+    let w = b2 - a2;
+    let r_wh = (0.25 - a2 / (2.0 * w) + a2 * a2 * (ro / ri).ln() / (w * w))
+        / (2.0 * core::f64::consts::PI * k * l);
+    let r_ha = 1.0 / (h * 2.0 * core::f64::consts::PI * rc * l);
+    (r_wh, r_ha)
+}
+
 #[test]
 fn a_current_sweep_follows_the_thermal_network() {
-    let out = stdout_of(&[
+    let (header, rows) = sweep_table(&[
         "sweep",
         "stack",
         "--b-over-a",
@@ -32,27 +63,13 @@ fn a_current_sweep_follows_the_thermal_network() {
         "25",
         "--imax-A",
         "list:0.05,0.1,0.2,0.25,1",
-        "--heat-transfer-W-per-m2-K",
-        "25",
-        "--winding-conductivity-W-per-m-K",
-        "0.8",
-        "--ambient-C",
-        "25",
-        "--winding-limit-C",
-        "155",
-        "-q",
     ]);
-    let (header, rows) = table(&out);
     let col = |name: &str| header.iter().position(|h| h == name).unwrap();
     let f = |row: &[String], name: &str| row[col(name)].parse::<f64>().unwrap();
     // The network's resistances from the geometry: c = 60 mm, d = 5 mm, b = 0.6 (c - d).
     let (c, e): (f64, f64) = (0.06, 0.025);
     let ri = 0.06 / 12.0 + 0.6 * (0.06 - 0.06 / 12.0);
-    let (a2, b2) = (ri * ri, c * c);
-    let w = b2 - a2;
-    let r_wh = (0.25 - a2 / (2.0 * w) + a2 * a2 * (c / ri).ln() / (w * w))
-        / (2.0 * core::f64::consts::PI * 0.8 * e);
-    let r_ha = 1.0 / (25.0 * 2.0 * core::f64::consts::PI * c * e);
+    let (r_wh, r_ha) = network(ri, c, c, e, 0.8, 25.0);
     let mut last = 0.0;
     for row in &rows {
         let (i, r20) = (f(row, "imax_A"), f(row, "coil_resistance_ohm"));
@@ -148,43 +165,22 @@ fn inductance_rejects_bad_coils_with_one_line() {
     usage_error(&["inductance", "--coil", COIL, "--order", "0"], "--order 0");
 }
 
-/// One coil's network of the damper from its geometry (defaults: r_a = 20.4, r_c = 24.27,
-/// r_p = 25.4 mm, coils tau / 3 = 8.4667 mm long, h = 25 W/(m² K), k = 0.8 W/(m K)).
-fn damper_network(h: f64, k: f64) -> (f64, f64) {
-    let (ri, ro, rp, l): (f64, f64, f64, f64) = (20.4e-3, 24.27e-3, 25.4e-3, 25.4e-3 / 3.0);
-    let (a2, b2) = (ri * ri, ro * ro);
-    let w = b2 - a2;
-    let r_wh = (0.25 - a2 / (2.0 * w) + a2 * a2 * (ro / ri).ln() / (w * w))
-        / (2.0 * core::f64::consts::PI * k * l);
-    let r_ha = 1.0 / (h * 2.0 * core::f64::consts::PI * rp * l);
-    (r_wh, r_ha)
-}
-
 #[test]
 fn a_velocity_sweep_of_the_damper_follows_the_thermal_network() {
     // The prototype shorted at 15 Hz (standard connection, linear iron: the flux, so every
     // coil's EMF, is proportional to the remanence), stroke amplitudes 0.5-6 mm.
-    let out = stdout_of(&[
+    let (header, rows) = sweep_table(&[
         "sweep",
         "damper",
         "--freq-hz",
         "15",
         "--amp-mm",
         "list:0.5,1,2,3.82,6",
-        "--heat-transfer-W-per-m2-K",
-        "25",
-        "--winding-conductivity-W-per-m-K",
-        "0.8",
-        "--ambient-C",
-        "25",
-        "--winding-limit-C",
-        "155",
-        "-q",
     ]);
-    let (header, rows) = table(&out);
     let col = |name: &str| header.iter().position(|h| h == name).unwrap();
     let f = |row: &[String], name: &str| row[col(name)].parse::<f64>().unwrap();
-    let (r_wh, r_ha) = damper_network(25.0, 0.8);
+    // One coil: r_a = 20.4, r_c = 24.27, r_p = 25.4 mm, tau / 3 = 8.4667 mm long.
+    let (r_wh, r_ha) = network(20.4e-3, 24.27e-3, 25.4e-3, 25.4e-3 / 3.0, 0.8, 25.0);
     let omega = 2.0 * core::f64::consts::PI * 15.0;
     let (mut last_t, mut last_ratio) = (25.0, 1.0);
     assert_eq!(rows.len(), 5);

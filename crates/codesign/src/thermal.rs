@@ -21,7 +21,10 @@
 //! under a moving car. The estimate ignores the oil and the twin-tube body around the tube
 //! (more surface: lower), the hydraulic damper's own heat `c_s sigma_v^2`, usually far larger
 //! than the copper loss (higher), and every heat capacity (it is the rise after a long steady
-//! drive, not after a bump).
+//! drive, not after a bump). It is the housing-to-ambient half of the damper's per-coil
+//! network in `hevis sweep damper` ([`hevis_magnetics::tubular::limits`]), applied to the whole
+//! machine's loss over the whole stator and without the winding's own conduction resistance,
+//! with the same convection ([`hevis_magnetics::thermal::convective_resistance`]).
 
 use crate::circuit::SingleCircuit;
 use crate::error::CodesignError;
@@ -80,7 +83,8 @@ impl CoilLoading {
             winding_current_rms,
             current_density_peak: peak_factor * winding_current_rms / wire_area,
             copper_loss,
-            temperature_rise: copper_loss / (heat_transfer * surface),
+            temperature_rise: copper_loss
+                * hevis_magnetics::thermal::convective_resistance(heat_transfer, surface),
         })
     }
 }

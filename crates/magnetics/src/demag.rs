@@ -149,7 +149,7 @@ pub fn demag_margin(
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::body::Coil;
 
@@ -159,7 +159,8 @@ mod tests {
         0.5 * j * (a / (a * a + radius * radius).sqrt() - b / (b * b + radius * radius).sqrt())
     }
 
-    fn coil_axis(c: &Coil, z: f64) -> f64 {
+    /// A thick coil's on-axis `B_z` in closed form.
+    pub(crate) fn coil_axis(c: &Coil, z: f64) -> f64 {
         let k = MU0 * c.turns * c.current / (2.0 * c.height * (c.r_outer - c.r_inner));
         let f = |u: f64| {
             u * ((c.r_outer + (c.r_outer * c.r_outer + u * u).sqrt())

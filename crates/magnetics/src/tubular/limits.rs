@@ -306,7 +306,7 @@ pub fn continuous_rating(
         return Ok(None);
     };
     let i = state.performance.coil_current_rms;
-    if !(i > 0.0) {
+    if i.is_nan() || i <= 0.0 {
         return Ok(None);
     }
     let ratio = current / i;

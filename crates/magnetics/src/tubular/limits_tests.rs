@@ -1,4 +1,5 @@
 use super::*;
+use crate::demag::tests::coil_axis;
 use crate::tubular::{Connection, DynamicOptions};
 
 fn settings() -> ThermalSettings {
@@ -149,18 +150,6 @@ fn the_most_loaded_coil_agrees_between_the_closed_form_and_the_time_domain() {
         );
         assert!(rel(dynamic.coil_current_peak, lumped.coil_current_peak) < 1e-4);
     }
-}
-
-/// A thick coil's on-axis `B_z` in closed form.
-fn coil_axis(c: &Coil, z: f64) -> f64 {
-    let k = MU0 * c.turns * c.current / (2.0 * c.height * (c.r_outer - c.r_inner));
-    let f = |u: f64| {
-        u * ((c.r_outer + (c.r_outer * c.r_outer + u * u).sqrt())
-            / (c.r_inner + (c.r_inner * c.r_inner + u * u).sqrt()))
-        .ln()
-    };
-    let u = z - c.z_center;
-    k * (f(u + 0.5 * c.height) - f(u - 0.5 * c.height))
 }
 
 #[test]
