@@ -31,12 +31,31 @@ const NETWORK_FLAGS: [&str; 8] = [
     "155",
 ];
 
-/// `hevis` with `args`, then `NETWORK_FLAGS` and `-q`: the table, and a cell as a number.
-fn sweep_table(args: &[&str]) -> (Vec<String>, Vec<Vec<String>>) {
-    let mut all = args.to_vec();
-    all.extend_from_slice(&NETWORK_FLAGS);
-    all.push("-q");
-    table(&stdout_of(&all))
+/// A sweep's CSV by column name.
+struct Sweep {
+    header: Vec<String>,
+    rows: Vec<Vec<String>>,
+}
+
+impl Sweep {
+    /// `hevis` with `args`, then `NETWORK_FLAGS` when `network`, and `-q`.
+    fn run(args: &[&str], network: bool) -> Sweep {
+        let mut all = args.to_vec();
+        if network {
+            all.extend_from_slice(&NETWORK_FLAGS);
+        }
+        all.push("-q");
+        let (header, rows) = table(&stdout_of(&all));
+        Sweep { header, rows }
+    }
+
+    fn cell<'a>(&self, row: &'a [String], name: &str) -> &'a str {
+        &row[self.header.iter().position(|h| h == name).unwrap()]
+    }
+
+    fn num(&self, row: &[String], name: &str) -> f64 {
+        self.cell(row, name).parse().unwrap()
+    }
 }
 
 /// The network of an annular winding `ri..ro`, `l` long, of conductivity `k`, cooled at `h`
@@ -52,26 +71,31 @@ fn network(ri: f64, ro: f64, rc: f64, l: f64, k: f64, h: f64) -> (f64, f64) {
 
 #[test]
 fn a_current_sweep_follows_the_thermal_network() {
-    let (header, rows) = sweep_table(&[
-        "sweep",
-        "stack",
-        "--b-over-a",
-        "0.6",
-        "--d-over-c",
-        "0.0833333333333",
-        "--e-mm",
-        "25",
-        "--imax-A",
-        "list:0.05,0.1,0.2,0.25,1",
-    ]);
-    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
-    let f = |row: &[String], name: &str| row[col(name)].parse::<f64>().unwrap();
+    let sweep = Sweep::run(
+        &[
+            "sweep",
+            "stack",
+            "--b-over-a",
+            "0.6",
+            "--d-over-c",
+            "0.0833333333333",
+            "--e-mm",
+            "25",
+            "--imax-A",
+            "list:0.05,0.1,0.2,0.25,1",
+        ],
+        true,
+    );
+    let (rows, f) = (&sweep.rows, |row: &[String], name: &str| {
+        sweep.num(row, name)
+    });
+    let col = |name: &str| sweep.header.iter().position(|h| h == name).unwrap();
     // The network's resistances from the geometry: c = 60 mm, d = 5 mm, b = 0.6 (c - d).
     let (c, e): (f64, f64) = (0.06, 0.025);
     let ri = 0.06 / 12.0 + 0.6 * (0.06 - 0.06 / 12.0);
     let (r_wh, r_ha) = network(ri, c, c, e, 0.8, 25.0);
     let mut last = 0.0;
-    for row in &rows {
+    for row in rows {
         let (i, r20) = (f(row, "imax_A"), f(row, "coil_resistance_ohm"));
         let k1_cold = f(row, "force_variation_N") / (2.0 * i);
         let ic = f(row, "continuous_current_A");
@@ -169,23 +193,27 @@ fn inductance_rejects_bad_coils_with_one_line() {
 fn a_velocity_sweep_of_the_damper_follows_the_thermal_network() {
     // The prototype shorted at 15 Hz (standard connection, linear iron: the flux, so every
     // coil's EMF, is proportional to the remanence), stroke amplitudes 0.5-6 mm.
-    let (header, rows) = sweep_table(&[
-        "sweep",
-        "damper",
-        "--freq-hz",
-        "15",
-        "--amp-mm",
-        "list:0.5,1,2,3.82,6",
-    ]);
-    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
-    let f = |row: &[String], name: &str| row[col(name)].parse::<f64>().unwrap();
+    let sweep = Sweep::run(
+        &[
+            "sweep",
+            "damper",
+            "--freq-hz",
+            "15",
+            "--amp-mm",
+            "list:0.5,1,2,3.82,6",
+        ],
+        true,
+    );
+    let (rows, f) = (&sweep.rows, |row: &[String], name: &str| {
+        sweep.num(row, name)
+    });
     // One coil: r_a = 20.4, r_c = 24.27, r_p = 25.4 mm, tau / 3 = 8.4667 mm long.
     let (r_wh, r_ha) = network(20.4e-3, 24.27e-3, 25.4e-3, 25.4e-3 / 3.0, 0.8, 25.0);
     let omega = 2.0 * core::f64::consts::PI * 15.0;
     let (mut last_t, mut last_ratio) = (25.0, 1.0);
     assert_eq!(rows.len(), 5);
-    for row in &rows {
-        assert_eq!(row[col("status")], "ok");
+    for row in rows {
+        assert_eq!(sweep.cell(row, "status"), "ok");
         let r20 = f(row, "coil_resistance_ohm");
         let x = omega * f(row, "coil_inductance_H");
         let z = |r: f64| r.hypot(x);
@@ -227,7 +255,7 @@ fn a_velocity_sweep_of_the_damper_follows_the_thermal_network() {
         assert!(t > last_t && ratio < last_ratio, "{t} {ratio}");
         (last_t, last_ratio) = (t, ratio);
         // Demagnetisation is checked only when asked.
-        assert_eq!(row[col("demag_margin_kA_per_m")], "");
+        assert_eq!(sweep.cell(row, "demag_margin_kA_per_m"), "");
     }
 }
 
@@ -235,43 +263,48 @@ fn a_velocity_sweep_of_the_damper_follows_the_thermal_network() {
 fn a_damper_driven_past_the_knee_reports_a_negative_margin() {
     // A hard-cooled winding (so that it survives) at 100 Hz: 5 mm is a working stroke, 50 mm
     // drives the coils far past the magnets' knee.
-    let out = stdout_of(&[
-        "sweep",
-        "damper",
-        "--freq-hz",
-        "100",
-        "--amp-mm",
-        "list:5,50",
-        "--heat-transfer-W-per-m2-K",
-        "1e5",
-        "--winding-conductivity-W-per-m-K",
-        "100",
-        "--demag-samples",
-        "6",
-        "-q",
-    ]);
-    let (header, rows) = table(&out);
-    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
-    let f = |row: &[String], name: &str| row[col(name)].parse::<f64>().unwrap();
-    assert!(f(&rows[0], "demag_margin_kA_per_m") > 0.0);
-    assert!(f(&rows[1], "demag_margin_kA_per_m") < 0.0);
+    let driven = Sweep::run(
+        &[
+            "sweep",
+            "damper",
+            "--freq-hz",
+            "100",
+            "--amp-mm",
+            "list:5,50",
+            "--heat-transfer-W-per-m2-K",
+            "1e5",
+            "--winding-conductivity-W-per-m-K",
+            "100",
+            "--demag-samples",
+            "6",
+        ],
+        false,
+    );
+    let margin = |k: usize| driven.num(&driven.rows[k], "demag_margin_kA_per_m");
+    assert!(
+        margin(0) > 0.0 && margin(1) < 0.0,
+        "{} {}",
+        margin(0),
+        margin(1)
+    );
     // A burning coil has no steady state: the row says so and carries no temperature.
-    let out = stdout_of(&[
-        "sweep",
-        "damper",
-        "--freq-hz",
-        "100",
-        "--amp-mm",
-        "50",
-        "--demag-samples",
-        "6",
-        "-q",
-    ]);
-    let (header, rows) = table(&out);
-    let col = |name: &str| header.iter().position(|h| h == name).unwrap();
-    assert_eq!(rows[0][col("status")], "no_steady_temperature");
-    assert_eq!(rows[0][col("coil_temperature_C")], "");
-    assert_eq!(rows[0][col("demag_margin_kA_per_m")], "");
+    let burning = Sweep::run(
+        &[
+            "sweep",
+            "damper",
+            "--freq-hz",
+            "100",
+            "--amp-mm",
+            "50",
+            "--demag-samples",
+            "6",
+        ],
+        false,
+    );
+    let row = &burning.rows[0];
+    assert_eq!(burning.cell(row, "status"), "no_steady_temperature");
+    assert_eq!(burning.cell(row, "coil_temperature_C"), "");
+    assert_eq!(burning.cell(row, "demag_margin_kA_per_m"), "");
 }
 
 #[test]
