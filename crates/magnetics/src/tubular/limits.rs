@@ -244,6 +244,10 @@ pub fn hot_operating_point(
         let Some((g, s)) = h.residual(t, ws)? else {
             return Ok(None);
         };
+        if g.is_nan() {
+            // Beyond the range of the arithmetic (the cold point's checks passed).
+            return Ok(None);
+        }
         if g.abs() < TOLERANCE_K {
             return Ok(Some(s));
         }
