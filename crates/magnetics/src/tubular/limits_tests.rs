@@ -208,3 +208,32 @@ fn a_damper_driven_past_the_knee_has_a_negative_margin() {
     let (m0, m1, m2) = (at(0.0), at(100.0), at(200.0));
     assert!(((m0 - m2) / (m0 - m1) - 2.0).abs() < 1e-12);
 }
+
+#[test]
+fn no_steady_temperature_past_the_magnets_curie_point() {
+    // A large load makes the coil's loss grow with its resistance; at 100 Hz and 0.5 m the
+    // housing would pass 310 C before the loss balanced: no steady state.
+    let design = TubularDamper::default();
+    let mut ws = Workspace::default();
+    let e = Excitation {
+        frequency: 100.0,
+        amplitude: 0.5,
+        load_resistance: 100.0,
+        connection: Connection::Standard,
+    };
+    let none = hot_operating_point(&design, &e, Model::Lumped, &settings(), &mut ws).unwrap();
+    assert!(none.is_none(), "{none:?}");
+    // Cooled hard enough, the same stroke settles.
+    let cooled = ThermalSettings {
+        heat_transfer: 1e6,
+        winding_conductivity: 1e4,
+        ..settings()
+    };
+    let hot = hot_operating_point(&design, &e, Model::Lumped, &cooled, &mut ws)
+        .unwrap()
+        .unwrap();
+    assert!(
+        hot.housing < 310.0 && hot.winding > cooled.ambient,
+        "{hot:?}"
+    );
+}
