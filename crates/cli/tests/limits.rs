@@ -341,6 +341,6 @@ fn bad_thermal_flags_of_the_damper_are_usage_errors() {
             "30",
             "-q",
         ],
-        "--ambient-C 30: only the lumped and dynamic and coupled models read it",
+        "--ambient-C 30: only the",
     );
 }

@@ -83,6 +83,12 @@ pub fn inductance_matrix(machine: &Machine, coupling: &[f64]) -> Vec<f64> {
     m
 }
 
+/// The machine's inductance matrix with the air-core coupling of its coils:
+/// [`inductance_matrix`] of [`coil_coupling`].
+pub fn air_core_matrix(machine: &Machine) -> Result<Vec<f64>, DamperError> {
+    Ok(inductance_matrix(machine, &coil_coupling(machine)?))
+}
+
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct C64 {
     re: f64,
@@ -163,7 +169,7 @@ fn solve(a: &mut [C64], b: &mut [C64], n: usize) -> Option<()> {
 
 /// The mesh matrix `C` (coils × meshes) and the load-branch matrix `B` (loads × meshes) of a
 /// connection (see the module documentation).
-fn meshes(connection: Connection, coils: usize) -> (usize, Vec<f64>, usize, Vec<f64>) {
+pub(super) fn meshes(connection: Connection, coils: usize) -> (usize, Vec<f64>, usize, Vec<f64>) {
     const P: [[f64; 2]; 3] = [[1.0, 0.0], [-1.0, 1.0], [0.0, -1.0]];
     match connection {
         Connection::Standard => {

@@ -5,6 +5,7 @@
 use super::circuit::{self, CircuitGeometry, CircuitSolution, MagnetMaterial};
 use super::coupled;
 use super::dynamic::{self, DynamicOptions, Workspace};
+use super::dynamic_coupled;
 use super::electrical::InductanceModel;
 use super::error::DamperError;
 use super::linkage::{CoilLayout, FluxProfile};
@@ -160,6 +161,9 @@ pub enum Model {
     /// The small-stroke closed form with the full inductance matrix: the air-core coupling
     /// between the coils ([`super::coupled`]).
     Coupled,
+    /// The coil-by-coil time-domain model with the full inductance matrix
+    /// ([`super::dynamic_coupled`]).
+    CoupledDynamic(DynamicOptions),
 }
 
 fn positive(name: &'static str, value: f64) -> Result<f64, DamperError> {
@@ -459,7 +463,7 @@ pub fn evaluate_with(
 }
 
 /// Force and power of the built `machine` under `excitation` by `model` (the excitation is
-/// taken as validated); also `F_max / v_max` with the loads shorted. The coupled model needs
+/// taken as validated); also `F_max / v_max` with the loads shorted. The coupled models need
 /// the coils' air-core coupling coefficients ([`coupled::coil_coupling`]), which depend on the
 /// coil geometry alone: pass them to reuse them across evaluations of one geometry, or `None`
 /// to compute them here.
@@ -471,6 +475,12 @@ pub fn perform(
     workspace: &mut Workspace,
 ) -> Result<(super::machine::Performance, f64), DamperError> {
     let omega = excitation.omega();
+    let matrix = || -> Result<Vec<f64>, DamperError> {
+        match coupling {
+            Some(c) => Ok(coupled::inductance_matrix(machine, c)),
+            None => coupled::air_core_matrix(machine),
+        }
+    };
     match model {
         Model::Lumped => Ok(machine.small_stroke(
             excitation.connection,
@@ -478,25 +488,24 @@ pub fn perform(
             omega,
             excitation.amplitude,
         )),
-        Model::Coupled => {
-            let computed;
-            let coupling = match coupling {
-                Some(c) => c,
-                None => {
-                    computed = coupled::coil_coupling(machine)?;
-                    &computed
-                }
-            };
-            let matrix = coupled::inductance_matrix(machine, coupling);
-            coupled::small_stroke_at_mean(
-                machine,
-                &matrix,
-                excitation.connection,
-                excitation.load_resistance,
-                omega,
-                excitation.amplitude,
-            )
-        }
+        Model::Coupled => coupled::small_stroke_at_mean(
+            machine,
+            &matrix()?,
+            excitation.connection,
+            excitation.load_resistance,
+            omega,
+            excitation.amplitude,
+        ),
+        Model::CoupledDynamic(options) => dynamic_coupled::simulate_coupled(
+            machine,
+            &matrix()?,
+            excitation.connection,
+            excitation.load_resistance,
+            excitation.frequency,
+            excitation.amplitude,
+            &options,
+            workspace,
+        ),
         Model::Dynamic(options) => dynamic::simulate(
             machine,
             excitation.connection,

@@ -54,7 +54,7 @@ impl Default for DynamicOptions {
 }
 
 impl DynamicOptions {
-    fn validate(&self) -> Result<(), DamperError> {
+    pub(super) fn validate(&self) -> Result<(), DamperError> {
         if self.steps_per_cycle < 16 || self.steps_per_cycle % 4 != 0 {
             return Err(DamperError::Count {
                 name: "steps per cycle (a multiple of 4)",
@@ -78,15 +78,15 @@ impl DynamicOptions {
 /// Reusable buffers for [`simulate`]; keep one per thread to avoid allocating per point.
 #[derive(Debug, Clone, Default)]
 pub struct Workspace {
-    table: Vec<f64>,
-    cosine: Vec<f64>,
-    force: Vec<f64>,
-    states: Vec<f64>,
+    pub(super) table: Vec<f64>,
+    pub(super) cosine: Vec<f64>,
+    pub(super) force: Vec<f64>,
+    pub(super) states: Vec<f64>,
 }
 
 /// FOH exponential step coefficients `(a, c1, c0)` for `z = h / tau_e` (`z = inf` for `L = 0`).
 #[inline]
-fn foh_coefficients(z: f64) -> (f64, f64, f64) {
+pub(super) fn foh_coefficients(z: f64) -> (f64, f64, f64) {
     if z.is_infinite() {
         return (0.0, 1.0, 0.0);
     }
@@ -206,7 +206,7 @@ fn prepare<'a>(
 
 /// Row of the half-cycle table holding step `n`'s position.
 #[inline]
-fn table_row(n: usize, steps: usize) -> usize {
+pub(super) fn table_row(n: usize, steps: usize) -> usize {
     let quarter = steps / 4;
     if n <= quarter {
         n + quarter
@@ -268,20 +268,17 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
         current[c] /= decay[c];
     }
 
-    // Pass 2: record.
-    let (mut sum_fv, mut sum_load, mut sum_load2, mut sum_cu) = (0.0, 0.0, 0.0, 0.0);
-    let mut f_max = 0.0f64;
+    // Pass 2: record. Coil currents: channel c for the standard and star connections' coils;
+    // the delta's windings carry their differential channel plus the circulating one (the
+    // last).
+    let groups = ch.differential;
+    let circulating = (m > groups).then_some(groups);
+    let mut sums = CycleSums::default();
     ws.force.clear();
     ws.force.resize(steps, 0.0);
     ws.states.clear();
     ws.states.resize(steps * m, 0.0);
     let total_steps = steps * cycles;
-    // Coil currents: channel c for the standard and star connections' coils; the delta's
-    // windings carry their differential channel plus the circulating one (the last).
-    let groups = ch.differential;
-    let circulating = (m > groups).then_some(groups);
-    let mut coil_square = [0.0; MAX_CHANNELS];
-    let mut coil_peak = 0.0f64;
     for n in 0..total_steps {
         let idx = n % steps;
         let row = table_row(idx, steps);
@@ -298,10 +295,8 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
         // Sample at step n, then step to n + 1, in one pass over the channels.
         let (mut force, mut p_load, mut p_cu) = (0.0, 0.0, 0.0);
         let loop_current = circulating.map_or(0.0, |c| current[c]);
-        for (c, square) in coil_square[..groups].iter_mut().enumerate() {
-            let i = current[c] + loop_current;
-            *square += i * i;
-            coil_peak = coil_peak.max(i.abs());
+        for c in 0..groups {
+            sums.add_coil(c, current[c] + loop_current);
         }
         for c in 0..m {
             let i = current[c];
@@ -310,53 +305,107 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
             p_cu += r_wind[c] * i * i;
             current[c] = a[c] * i + c1[c] * (k1[c] * vel1) - c0[c] * (k_row[c] * vel);
         }
-        sum_fv += force * vel;
-        sum_load += p_load;
-        sum_load2 += p_load * p_load;
-        sum_cu += p_cu;
+        sums.add(force, vel, p_load, p_cu);
         if n < steps {
             ws.force[n] = force;
         }
-        f_max = f_max.max(force.abs());
     }
-    let count = total_steps as f64;
+    let f_max = sums.force_max;
     // Refine every local maximum of |F| within PEAK_CANDIDATE_BAND of the largest sample: the
     // force can have near-equal peaks, and the true largest may fall between samples.
     let mut force_max = f_max;
-    for n in 0..steps {
-        let here = ws.force[n].abs();
-        let before = ws.force[(n + steps - 1) % steps].abs();
-        let after = ws.force[(n + 1) % steps].abs();
-        if here >= before && here >= after && here >= (1.0 - PEAK_CANDIDATE_BAND) * f_max {
-            let start = (n + steps - 1) % steps;
-            let mut state = [0.0; MAX_CHANNELS];
-            state[..m].copy_from_slice(&ws.states[start * m..(start + 1) * m]);
-            force_max = force_max.max(refine_peak(p, &ch, &state, n, h));
-        }
+    for start in refine_candidates(&ws.force, f_max) {
+        let mut state = [0.0; MAX_CHANNELS];
+        state[..m].copy_from_slice(&ws.states[start * m..(start + 1) * m]);
+        force_max = force_max.max(refine_peak(p, &ch, &state, (start + 1) % steps, h));
     }
-    let mean_v2 = 0.5 * v_max * v_max;
-    let p_load = sum_load / count;
-    let p_cu = sum_cu / count;
-    let total = p_load + p_cu;
-    Performance {
-        force_max,
-        damping_peak: force_max / v_max,
-        damping_energy: -(sum_fv / count) / mean_v2,
-        power_load_mean: p_load,
-        power_load_rms: (sum_load2 / count).sqrt(),
-        power_copper_mean: p_cu,
-        efficiency: if total > 0.0 { p_load / total } else { 0.0 },
-        coil_current_rms: (coil_square[..groups]
-            .iter()
-            .fold(0.0, |a: f64, &b| a.max(b))
-            / count)
-            .sqrt(),
-        coil_current_peak: coil_peak,
+    sums.performance(force_max, v_max, total_steps)
+}
+
+/// The sums over the recorded samples that [`Performance`] is made of.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct CycleSums {
+    force_velocity: f64,
+    load: f64,
+    load_squared: f64,
+    copper: f64,
+    /// The largest `|F|` of the samples.
+    pub(super) force_max: f64,
+    /// Sum of the squared current of every coil (or group of coils carrying one current).
+    coil_square: [f64; MAX_COILS],
+    /// The largest `|i|` of any coil.
+    coil_peak: f64,
+}
+
+impl Default for CycleSums {
+    fn default() -> Self {
+        CycleSums {
+            force_velocity: 0.0,
+            load: 0.0,
+            load_squared: 0.0,
+            copper: 0.0,
+            force_max: 0.0,
+            coil_square: [0.0; MAX_COILS],
+            coil_peak: 0.0,
+        }
     }
 }
 
+impl CycleSums {
+    /// One sample: force `force` (N) at velocity `vel` (m/s), load and copper powers (W).
+    #[inline]
+    pub(super) fn add(&mut self, force: f64, vel: f64, p_load: f64, p_cu: f64) {
+        self.force_velocity += force * vel;
+        self.load += p_load;
+        self.load_squared += p_load * p_load;
+        self.copper += p_cu;
+        self.force_max = self.force_max.max(force.abs());
+    }
+
+    /// One sample of coil (or coil group) `k`'s current `current` (A).
+    #[inline]
+    pub(super) fn add_coil(&mut self, k: usize, current: f64) {
+        self.coil_square[k] += current * current;
+        self.coil_peak = self.coil_peak.max(current.abs());
+    }
+
+    /// The means over `samples`, with the refined peak `force_max` at peak velocity `v_max`.
+    pub(super) fn performance(&self, force_max: f64, v_max: f64, samples: usize) -> Performance {
+        let count = samples as f64;
+        let mean_v2 = 0.5 * v_max * v_max;
+        let p_load = self.load / count;
+        let p_cu = self.copper / count;
+        let total = p_load + p_cu;
+        Performance {
+            force_max,
+            damping_peak: force_max / v_max,
+            damping_energy: -(self.force_velocity / count) / mean_v2,
+            power_load_mean: p_load,
+            power_load_rms: (self.load_squared / count).sqrt(),
+            power_copper_mean: p_cu,
+            efficiency: if total > 0.0 { p_load / total } else { 0.0 },
+            coil_current_rms: (self.coil_square.iter().fold(0.0, |a: f64, &b| a.max(b)) / count)
+                .sqrt(),
+            coil_current_peak: self.coil_peak,
+        }
+    }
+}
+
+/// The samples whose force is a local maximum of `|F|` within [`PEAK_CANDIDATE_BAND`] of the
+/// largest `f_max`, each given by the step before it (where the refinement starts).
+pub(super) fn refine_candidates(force: &[f64], f_max: f64) -> impl Iterator<Item = usize> + '_ {
+    let steps = force.len();
+    (0..steps).filter_map(move |n| {
+        let here = force[n].abs();
+        let before = force[(n + steps - 1) % steps].abs();
+        let after = force[(n + 1) % steps].abs();
+        (here >= before && here >= after && here >= (1.0 - PEAK_CANDIDATE_BAND) * f_max)
+            .then_some((n + steps - 1) % steps)
+    })
+}
+
 /// Sub-steps per time step in the peak refinement.
-const PEAK_SUBSTEPS: usize = 32;
+pub(super) const PEAK_SUBSTEPS: usize = 32;
 
 /// Local maxima of `|F|` this close (relative) to the largest sample are refined.
 const PEAK_CANDIDATE_BAND: f64 = 0.02;

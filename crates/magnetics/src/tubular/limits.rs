@@ -201,7 +201,7 @@ fn heated<'a>(
     excitation.validate()?;
     let cold = design.build()?;
     let coupling = match model {
-        Model::Coupled => Some(super::coupled::coil_coupling(&cold)?),
+        Model::Coupled | Model::CoupledDynamic(_) => Some(super::coupled::coil_coupling(&cold)?),
         _ => None,
     };
     Ok((
