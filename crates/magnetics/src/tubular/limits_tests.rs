@@ -53,6 +53,7 @@ fn the_hot_point_is_the_networks_steady_state_at_its_own_current() {
             (Model::Lumped, 200.0),
             (Model::Coupled, 4.0),
             (Model::Dynamic(DynamicOptions::default()), 0.0),
+            (Model::CoupledDynamic(DynamicOptions::default()), 2.0),
         ] {
             let e = excitation(r_ext, connection);
             let hot = hot_operating_point(&design, &e, model, &s, &mut ws)
@@ -149,6 +150,17 @@ fn the_most_loaded_coil_agrees_between_the_closed_form_and_the_time_domain() {
             lumped.coil_current_rms
         );
         assert!(rel(dynamic.coil_current_peak, lumped.coil_current_peak) < 1e-4);
+        // The same with the coils' mutual inductance: mesh currents mapped to the coils.
+        let (coupled, _) = perform(&machine, &e, Model::Coupled, None, &mut ws).unwrap();
+        let (coupled_dynamic, _) =
+            perform(&machine, &e, Model::CoupledDynamic(options), None, &mut ws).unwrap();
+        assert!(
+            rel(coupled_dynamic.coil_current_rms, coupled.coil_current_rms) < 1e-4,
+            "{connection:?}: {} {}",
+            coupled_dynamic.coil_current_rms,
+            coupled.coil_current_rms
+        );
+        assert!(rel(coupled_dynamic.coil_current_peak, coupled.coil_current_peak) < 1e-4);
     }
 }
 
