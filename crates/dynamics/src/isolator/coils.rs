@@ -39,7 +39,8 @@
 use crate::error::DynamicsError;
 use hevis_magnetics::inductance::{cholesky, coupling, inductance_matrix};
 use hevis_magnetics::stack::{
-    stack_magnet_volume, stack_winding, StackGeometry, StackMaterials, ThermalSettings,
+    stack_coil_network, stack_magnet_volume, stack_winding, StackGeometry, StackMaterials,
+    ThermalSettings,
 };
 use hevis_magnetics::thermal::ThermalNetwork;
 use hevis_magnetics::Coil;
@@ -208,7 +209,8 @@ impl StackCoils {
     /// One coil's thermal network (its copper and its stack's magnet as the capacities).
     pub fn network(&self) -> Result<ThermalNetwork, DynamicsError> {
         let w = self.winding()?;
-        Ok(self.thermal.network(
+        Ok(stack_coil_network(
+            &self.thermal,
             &self.geometry,
             w.copper_mass(self.materials.copper_density),
             self.materials.magnet_density * stack_magnet_volume(&self.geometry),

@@ -1,9 +1,7 @@
-//! A stack coil as a heat source: the thermal settings a model's table offers
-//! ([`ThermalSettings`], the flags `--ambient-C`, `--winding-limit-C`,
-//! `--heat-transfer-W-per-m2-K`, `--winding-conductivity-W-per-m-K` of `hevis sweep stack` and
-//! `hevis sweep isolator`) and the two-node network of one coil of a stack
-//! ([`ThermalSettings::network`], see [`crate::thermal`]), and the winding the stack model winds
-//! into its coil window ([`stack_winding`]).
+//! A stack coil as a heat source: the two-node network of one coil of a stack
+//! ([`stack_coil_network`], from the thermal settings every coil model's table offers,
+//! [`crate::thermal::ThermalSettings`]; see [`crate::thermal`]), and the winding the stack
+//! model winds into its coil window ([`stack_winding`]).
 //!
 //! # The network of a stack coil
 //! - `R_wh`: radial conduction from the mean temperature of the winding `d + b .. c` by `e`
@@ -15,79 +13,24 @@
 //!   the housing temperature; a shell or iron around the stack would add to it).
 
 use super::pair::{StackError, StackGeometry, StackMaterials};
-use crate::thermal;
+use crate::thermal::{self, ThermalSettings};
 use crate::winding::{self, CoilWindow, TurnsSpec, Winding};
-use hevis_model::{Domain, Inputs};
 
-/// Upper bound of a temperature flag (C).
-const TEMPERATURE_C: f64 = 10_000.0;
-/// Upper bound of a heat-transfer or conductivity flag.
-const HEAT_TRANSFER_W_PER_M2_K: f64 = 1e6;
-
-/// The thermal settings of a stack coil's network (flattened into a model's inputs).
-#[derive(Clone, Copy, Debug, PartialEq, Inputs)]
-pub struct ThermalSettings {
-    /// ambient temperature of the thermal network (C)
-    #[input(unit = "C", name = "ambient_C", default = thermal::DEFAULT_AMBIENT_C, domain = Domain::closed(-273.0, TEMPERATURE_C))]
-    pub ambient: f64,
-    /// winding temperature limit for continuous_current_A (C; 155 = insulation class F)
-    #[input(unit = "C", name = "winding_limit_C", default = thermal::DEFAULT_LIMIT_C, domain = Domain::closed(-273.0, TEMPERATURE_C))]
-    pub winding_limit: f64,
-    /// convective coefficient h of the stack's outer cylinder, housing to ambient (W/(m2 K); 25: free convection ends, forced begins, Incropera table 1.1)
-    #[input(
-        unit = "W/(m2 K)",
-        name = "heat_transfer_W_per_m2_K",
-        default = thermal::DEFAULT_HEAT_TRANSFER,
-        domain = Domain::positive_up_to(HEAT_TRANSFER_W_PER_M2_K)
-    )]
-    pub heat_transfer: f64,
-    /// effective thermal conductivity of the winding across its layers, winding to housing (W/(m K); 0.8 is typical of an impregnated round-wire coil)
-    #[input(
-        unit = "W/(m K)",
-        name = "winding_conductivity_W_per_m_K",
-        default = thermal::DEFAULT_WINDING_CONDUCTIVITY,
-        domain = Domain::positive_up_to(HEAT_TRANSFER_W_PER_M2_K)
-    )]
-    pub winding_conductivity: f64,
-}
-
-impl Default for ThermalSettings {
-    /// The library's defaults ([`thermal::DEFAULT_AMBIENT_C`], ...), the tables' too.
-    fn default() -> Self {
-        ThermalSettings {
-            ambient: thermal::DEFAULT_AMBIENT_C,
-            winding_limit: thermal::DEFAULT_LIMIT_C,
-            heat_transfer: thermal::DEFAULT_HEAT_TRANSFER,
-            winding_conductivity: thermal::DEFAULT_WINDING_CONDUCTIVITY,
-        }
-    }
-}
-
-impl ThermalSettings {
-    /// The network of one coil of a stack of `geometry` whose coil holds `copper_mass` (kg)
-    /// and whose magnet weighs `magnet_mass` (kg) (see the module documentation).
-    pub fn network(
-        &self,
-        geometry: &StackGeometry,
-        copper_mass: f64,
-        magnet_mass: f64,
-    ) -> thermal::ThermalNetwork {
-        let g = geometry;
-        thermal::ThermalNetwork {
-            winding_to_housing: thermal::winding_conduction_resistance(
-                g.magnet_outer_radius(),
-                g.outer_radius,
-                g.height,
-                self.winding_conductivity,
-            ),
-            housing_to_ambient: thermal::convective_resistance(
-                self.heat_transfer,
-                core::f64::consts::TAU * g.outer_radius * g.height,
-            ),
-            winding_capacity: copper_mass * thermal::COPPER_SPECIFIC_HEAT,
-            housing_capacity: magnet_mass * thermal::NDFEB_SPECIFIC_HEAT,
-            ambient: self.ambient,
-        }
+/// The network of one coil of a stack of `geometry` under `settings`, whose coil holds
+/// `copper_mass` (kg) and whose magnet weighs `magnet_mass` (kg) (see the module documentation):
+/// [`ThermalSettings::network`] across the winding `d + b .. c` by `e` and from the stack's
+/// outer cylinder, with the copper and the magnet as the capacities.
+pub fn stack_coil_network(
+    settings: &ThermalSettings,
+    geometry: &StackGeometry,
+    copper_mass: f64,
+    magnet_mass: f64,
+) -> thermal::ThermalNetwork {
+    let g = geometry;
+    thermal::ThermalNetwork {
+        winding_capacity: copper_mass * thermal::COPPER_SPECIFIC_HEAT,
+        housing_capacity: magnet_mass * thermal::NDFEB_SPECIFIC_HEAT,
+        ..settings.network(g.magnet_outer_radius(), g.outer_radius, g.outer_radius, g.height)
     }
 }
 

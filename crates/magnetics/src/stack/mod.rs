@@ -48,7 +48,8 @@ pub mod pair;
 pub mod study;
 pub mod table;
 
-pub use coil::{stack_magnet_volume, stack_winding, ThermalSettings};
+pub use crate::thermal::ThermalSettings;
+pub use coil::{stack_coil_network, stack_magnet_volume, stack_winding};
 pub use pair::{
     Equilibrium, ForceCoefficients, StackError, StackGeometry, StackMaterials, StackPair,
     StackReport,

@@ -6,7 +6,7 @@
 //! results (error estimates, mid-gap stress, Newton steps, the iron's largest flux density).
 //! Configuration 2 (`--f-over-e` > 0) needs the finite elements.
 
-use super::coil::ThermalSettings;
+use super::coil::stack_coil_network;
 use super::pair::{StackGeometry, StackMaterials};
 use super::study::{EquilibriumSearch, StackDesign, StackMethod, StackStudy};
 use crate::body::Body;
@@ -206,28 +206,12 @@ pub struct StackInputs {
     /// search the equilibrium gap by finite elements (fem; one field solution per step, about +5 s)
     #[input(default = "off", methods = "fem")]
     pub fem_equilibrium: bool,
-    /// The coil's thermal network.
+    /// The thermal network's flags (`--ambient-C`, `--winding-limit-C`, ...).
     #[input(flatten)]
-    pub thermal: ThermalSettings,
-    /// samples across and along the magnet (n x n Gauss nodes) for demag_margin_kA_per_m; 0 = not computed (n = 6 costs about 50 us a point)
-    #[input(default = "0", domain = Domain::closed(0.0, 64.0).integers())]
-    pub demag_samples: usize,
-    /// intrinsic coercivity H_cJ of the magnets at 20 C (kA/m; 955 = N42's minimum)
-    #[input(
-        unit = "kA/m",
-        name = "coercivity_kA_per_m",
-        default = demag::MagnetGrade::n42().coercivity / 1e3,
-        domain = Domain::positive_up_to(1e6)
-    )]
-    pub coercivity: f64,
-    /// temperature coefficient of H_cJ (%/K; N42 about -0.6)
-    #[input(
-        unit = "%/K",
-        name = "coercivity_coefficient_pct_per_K",
-        default = demag::MagnetGrade::n42().coercivity_coefficient * 100.0,
-        domain = Domain::closed(-10.0, 10.0)
-    )]
-    pub coercivity_coefficient: f64,
+    pub thermal: thermal::ThermalSettings,
+    /// The demagnetisation check's flags (`--demag-samples`, `--coercivity-kA-per-m`, ...).
+    #[input(flatten)]
+    pub demag: demag::DemagSettings,
 }
 
 impl StackInputs {
@@ -450,9 +434,12 @@ impl Study for StackStudy {
         out.force_variation_per_kg = p.force_variation_per_kg;
         out.iron_mass = p.iron_mass;
         // One coil's network: the point's copper and magnet masses are both stacks'.
-        let network = x
-            .thermal
-            .network(&design.geometry, 0.5 * p.copper_mass, 0.5 * p.magnet_mass);
+        let network = stack_coil_network(
+            &x.thermal,
+            &design.geometry,
+            0.5 * p.copper_mass,
+            0.5 * p.magnet_mass,
+        );
         let hot = network.steady(x.imax, p.coil_resistance);
         out.coil_temperature = hot.map(|s| s.winding);
         out.coil_resistance_hot = hot.map(|s| s.resistance);
@@ -466,22 +453,19 @@ impl Study for StackStudy {
             .map_or(x.thermal.winding_limit, |s| s.housing);
         out.force_variation_continuous =
             2.0 * p.k1 * thermal::remanence_factor(housing) * continuous;
-        if x.demag_samples > 0 {
+        if x.demag.demag_samples > 0 {
             let rule = crate::quadrature::shared_rule(x.coil_order);
             match super::pair::StackPair::new(design.geometry, design.materials, rule) {
                 Ok(pair) => {
                     let bodies = pair.bodies(x.gap, -x.imax);
                     if let Body::Magnet(magnet) = bodies[0] {
-                        let grade = demag::MagnetGrade {
-                            coercivity: x.coercivity * 1e3,
-                            coercivity_coefficient: x.coercivity_coefficient / 100.0,
-                        };
+                        let grade = x.demag.grade();
                         let margin = demag::demag_margin(
                             &grade,
                             housing,
                             &magnet,
                             &bodies,
-                            x.demag_samples,
+                            x.demag.demag_samples,
                             rule,
                         );
                         out.demag_margin = Some(margin / 1e3);

@@ -268,7 +268,11 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
         current[c] /= decay[c];
     }
 
-    // Pass 2: record.
+    // Pass 2: record. Coil currents: channel c for the standard and star connections' coils;
+    // the delta's windings carry their differential channel plus the circulating one (the
+    // last).
+    let groups = ch.differential;
+    let circulating = (m > groups).then_some(groups);
     let mut sums = CycleSums::default();
     ws.force.clear();
     ws.force.resize(steps, 0.0);
@@ -290,6 +294,10 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
         }
         // Sample at step n, then step to n + 1, in one pass over the channels.
         let (mut force, mut p_load, mut p_cu) = (0.0, 0.0, 0.0);
+        let loop_current = circulating.map_or(0.0, |c| current[c]);
+        for c in 0..groups {
+            sums.add_coil(c, current[c] + loop_current);
+        }
         for c in 0..m {
             let i = current[c];
             force += i * k_row[c];
@@ -315,7 +323,7 @@ fn run(p: &Prepared<'_>, r_ext: f64, cycles: usize, ws: &mut Workspace) -> Perfo
 }
 
 /// The sums over the recorded samples that [`Performance`] is made of.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy)]
 pub(super) struct CycleSums {
     force_velocity: f64,
     load: f64,
@@ -323,6 +331,24 @@ pub(super) struct CycleSums {
     copper: f64,
     /// The largest `|F|` of the samples.
     pub(super) force_max: f64,
+    /// Sum of the squared current of every coil (or group of coils carrying one current).
+    coil_square: [f64; MAX_COILS],
+    /// The largest `|i|` of any coil.
+    coil_peak: f64,
+}
+
+impl Default for CycleSums {
+    fn default() -> Self {
+        CycleSums {
+            force_velocity: 0.0,
+            load: 0.0,
+            load_squared: 0.0,
+            copper: 0.0,
+            force_max: 0.0,
+            coil_square: [0.0; MAX_COILS],
+            coil_peak: 0.0,
+        }
+    }
 }
 
 impl CycleSums {
@@ -334,6 +360,13 @@ impl CycleSums {
         self.load_squared += p_load * p_load;
         self.copper += p_cu;
         self.force_max = self.force_max.max(force.abs());
+    }
+
+    /// One sample of coil (or coil group) `k`'s current `current` (A).
+    #[inline]
+    pub(super) fn add_coil(&mut self, k: usize, current: f64) {
+        self.coil_square[k] += current * current;
+        self.coil_peak = self.coil_peak.max(current.abs());
     }
 
     /// The means over `samples`, with the refined peak `force_max` at peak velocity `v_max`.
@@ -351,6 +384,9 @@ impl CycleSums {
             power_load_rms: (self.load_squared / count).sqrt(),
             power_copper_mean: p_cu,
             efficiency: if total > 0.0 { p_load / total } else { 0.0 },
+            coil_current_rms: (self.coil_square.iter().fold(0.0, |a: f64, &b| a.max(b)) / count)
+                .sqrt(),
+            coil_current_peak: self.coil_peak,
         }
     }
 }

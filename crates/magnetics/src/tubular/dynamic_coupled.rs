@@ -333,7 +333,7 @@ fn run(
 
     // Pass 2: record. Currents and force at a sample: modal part plus the algebraic meshes'
     // feedthrough of the velocity.
-    let sample = |k: &[f64], q: &[f64], vel: f64| -> (f64, f64, f64) {
+    let sample = |k: &[f64], q: &[f64], vel: f64, coil_current: &mut [f64]| -> (f64, f64, f64) {
         let force = (0..r).map(|c| q[c] * k[c]).sum::<f64>() - vel * k[r + coils + loads];
         let p_load: f64 = (0..loads)
             .map(|b| {
@@ -342,15 +342,16 @@ fn run(
                 r_ext * i * i
             })
             .sum();
-        let p_cu: f64 = (0..coils)
-            .map(|j| {
-                let i = (0..r).map(|c| coil_modes[j * r + c] * q[c]).sum::<f64>() - vel * k[r + j];
-                machine.coil_resistance * i * i
-            })
-            .sum();
+        let mut p_cu = 0.0;
+        for (j, current) in coil_current[..coils].iter_mut().enumerate() {
+            let i = (0..r).map(|c| coil_modes[j * r + c] * q[c]).sum::<f64>() - vel * k[r + j];
+            *current = i;
+            p_cu += machine.coil_resistance * i * i;
+        }
         (force, p_load, p_cu)
     };
     let mut sums = CycleSums::default();
+    let mut coil_current = [0.0; MAX_COILS];
     ws.force.clear();
     ws.force.resize(steps, 0.0);
     ws.states.clear();
@@ -366,7 +367,10 @@ fn run(
         if n < steps {
             ws.states[n * r..(n + 1) * r].copy_from_slice(&q);
         }
-        let (force, p_load, p_cu) = sample(k, &q, vel);
+        let (force, p_load, p_cu) = sample(k, &q, vel, &mut coil_current);
+        for (j, &i) in coil_current[..coils].iter().enumerate() {
+            sums.add_coil(j, i);
+        }
         for c in 0..r {
             let (a, c1, c0) = foh[c];
             q[c] = a * q[c] + c1 * (k1[c] * vel1) - c0 * (k[c] * vel);

@@ -42,6 +42,7 @@ pub mod dynamic;
 pub mod dynamic_coupled;
 pub mod electrical;
 pub mod error;
+pub mod limits;
 pub mod linkage;
 pub mod machine;
 pub mod study;
