@@ -314,7 +314,7 @@ pub struct CodesignInputs {
     /// density of the rod inside the armature (kg/m3; aluminium, as the thesis's)
     #[input(unit = "kg/m3", default = ALUMINIUM_DENSITY, domain = Domain::non_negative_up_to(DENSITY_KG_PER_M3))]
     pub shaft_density: f64,
-    /// convective coefficient h of the stator's outer surface for temperature_rise_K (W/(m2 K); 25: free convection ends, forced begins, Incropera table 1.1)
+    /// convective coefficient h of the machine's outer cylinder, housing to ambient (W/(m2 K); 25: free convection ends, forced begins, Incropera table 1.1)
     #[input(
         unit = "W/(m2 K)",
         name = "heat_transfer_W_per_m2_K",

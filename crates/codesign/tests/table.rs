@@ -84,8 +84,16 @@ fn the_table_is_consistent_and_shares_the_damper_and_car_flags() {
         "newton_max",
         "tube_overhang_mm",
         "fem_positions",
+        // The damper's continuous rating and demagnetisation check; the co-design keeps its
+        // own temperature-rise estimate and shares only the convective coefficient.
+        "ambient_C",
+        "winding_limit_C",
+        "winding_conductivity_W_per_m_K",
+        "demag_samples",
+        "coercivity_kA_per_m",
+        "coercivity_coefficient_pct_per_K",
     ];
-    assert_eq!(shared(DamperInputs::table(), &damper_only), 26);
+    assert_eq!(shared(DamperInputs::table(), &damper_only), 27);
     assert_eq!(
         shared(SuspensionInputs::table(), &["rc", "kv", "alpha"]),
         11
