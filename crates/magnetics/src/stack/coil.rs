@@ -30,7 +30,12 @@ pub fn stack_coil_network(
     thermal::ThermalNetwork {
         winding_capacity: copper_mass * thermal::COPPER_SPECIFIC_HEAT,
         housing_capacity: magnet_mass * thermal::NDFEB_SPECIFIC_HEAT,
-        ..settings.network(g.magnet_outer_radius(), g.outer_radius, g.outer_radius, g.height)
+        ..settings.network(
+            g.magnet_outer_radius(),
+            g.outer_radius,
+            g.outer_radius,
+            g.height,
+        )
     }
 }
 
