@@ -71,11 +71,6 @@ const MAX_EVALUATIONS: usize = 200;
 const COPPER_MELTING_C: f64 = 1085.0;
 /// The highest magnet temperature modelled (C): sintered NdFeB's Curie temperature (about
 /// 310 C), where the linear remanence law has long stopped holding.
-fn magnet_ceiling() -> f64 {
-    NDFEB_CURIE_C
-}
-
-/// Sintered NdFeB's Curie temperature (C).
 const NDFEB_CURIE_C: f64 = 310.0;
 
 impl Machine {
@@ -150,7 +145,7 @@ impl Heated<'_> {
 
     fn state(&self, winding: f64, ws: &mut Workspace) -> Result<Option<HotState>, DamperError> {
         let housing = self.housing(winding);
-        if !(housing <= magnet_ceiling() && winding <= COPPER_MELTING_C)
+        if !(housing <= NDFEB_CURIE_C && winding <= COPPER_MELTING_C)
             || thermal::copper_resistance(1.0, winding) <= 0.0
         {
             return Ok(None);
@@ -229,66 +224,73 @@ pub fn hot_operating_point(
     ws: &mut Workspace,
 ) -> Result<Option<HotState>, DamperError> {
     let (h, _) = heated(design, excitation, model, settings)?;
-    let ceiling = {
-        // The winding temperature whose housing reaches the magnets' ceiling.
-        let n = &h.network;
-        let magnets = n.ambient
-            + (magnet_ceiling() - n.ambient) * n.total_resistance() / n.housing_to_ambient;
-        magnets.min(COPPER_MELTING_C)
-    };
-    let mut lo = h.network.ambient;
-    let mut hi: Option<f64> = None;
-    let (mut prev, mut g_prev) = (f64::NAN, f64::NAN);
-    let mut t = lo;
-    for _ in 0..MAX_EVALUATIONS {
-        let Some((g, s)) = h.residual(t, ws)? else {
-            return Ok(None);
+    h.operating_point(ws)
+}
+
+impl Heated<'_> {
+    /// [`hot_operating_point`] of this design.
+    fn operating_point(&self, ws: &mut Workspace) -> Result<Option<HotState>, DamperError> {
+        let ceiling = {
+            // The winding temperature whose housing reaches the magnets' ceiling.
+            let n = &self.network;
+            let magnets = n.ambient
+                + (NDFEB_CURIE_C - n.ambient) * n.total_resistance() / n.housing_to_ambient;
+            magnets.min(COPPER_MELTING_C)
         };
-        if g.is_nan() {
-            // Beyond the range of the arithmetic (the cold point's checks passed).
-            return Ok(None);
-        }
-        if g.abs() < TOLERANCE_K {
-            return Ok(Some(s));
-        }
-        if g > 0.0 {
-            lo = t;
-        } else {
-            hi = Some(t);
-        }
-        if hi.is_some_and(|b| (b - lo).abs() < 1e-3 * TOLERANCE_K) {
-            return Ok(Some(s));
-        }
-        // Secant through the last two points (a fixed-point step at the first).
-        let secant = if prev.is_nan() {
-            t + g
-        } else {
-            t - g * (t - prev) / (g - g_prev)
-        };
-        (prev, g_prev) = (t, g);
-        t = match hi {
-            // Kept inside the bracket, else bisection.
-            Some(b) => {
-                if secant.is_finite() && secant > lo.min(b) && secant < lo.max(b) {
-                    secant
-                } else {
-                    0.5 * (lo + b)
-                }
+        let mut lo = self.network.ambient;
+        let mut hi: Option<f64> = None;
+        let (mut prev, mut g_prev) = (f64::NAN, f64::NAN);
+        let mut t = lo;
+        for _ in 0..MAX_EVALUATIONS {
+            let Some((g, s)) = self.residual(t, ws)? else {
+                return Ok(None);
+            };
+            if g.is_nan() {
+                // Beyond the range of the arithmetic (the cold point's checks passed).
+                return Ok(None);
             }
-            None => {
-                if t >= ceiling {
-                    // Still heating at the ceiling: runaway.
-                    return Ok(None);
-                }
-                if secant.is_finite() && secant > t {
-                    secant.min(ceiling)
-                } else {
-                    (t + g).min(ceiling)
-                }
+            if g.abs() < TOLERANCE_K {
+                return Ok(Some(s));
             }
-        };
+            if g > 0.0 {
+                lo = t;
+            } else {
+                hi = Some(t);
+            }
+            if hi.is_some_and(|b| (b - lo).abs() < 1e-3 * TOLERANCE_K) {
+                return Ok(Some(s));
+            }
+            // Secant through the last two points (a fixed-point step at the first).
+            let secant = if prev.is_nan() {
+                t + g
+            } else {
+                t - g * (t - prev) / (g - g_prev)
+            };
+            (prev, g_prev) = (t, g);
+            t = match hi {
+                // Kept inside the bracket, else bisection.
+                Some(b) => {
+                    if secant.is_finite() && secant > lo.min(b) && secant < lo.max(b) {
+                        secant
+                    } else {
+                        0.5 * (lo + b)
+                    }
+                }
+                None => {
+                    if t >= ceiling {
+                        // Still heating at the ceiling: runaway.
+                        return Ok(None);
+                    }
+                    if secant.is_finite() && secant > t {
+                        secant.min(ceiling)
+                    } else {
+                        (t + g).min(ceiling)
+                    }
+                }
+            };
+        }
+        Ok(None)
     }
-    Ok(None)
 }
 
 /// The continuous rating of `design` at the winding limit of `settings` (see the module
@@ -302,6 +304,17 @@ pub fn continuous_rating(
     ws: &mut Workspace,
 ) -> Result<Option<ContinuousRating>, DamperError> {
     let (h, cold) = heated(design, excitation, model, settings)?;
+    rating(&h, &cold, settings, ws)
+}
+
+/// [`continuous_rating`] of the design of `h`, whose machine at 20 C is `cold`.
+fn rating(
+    h: &Heated<'_>,
+    cold: &Machine,
+    settings: &ThermalSettings,
+    ws: &mut Workspace,
+) -> Result<Option<ContinuousRating>, DamperError> {
+    let excitation = h.excitation;
     let current = h
         .network
         .continuous_current(cold.coil_resistance, settings.winding_limit);
@@ -414,8 +427,10 @@ pub fn limits(
     demag: &DemagSettings,
     ws: &mut Workspace,
 ) -> Result<Limits, DamperError> {
-    let hot = hot_operating_point(design, excitation, model, thermal, ws)?;
-    let rating = continuous_rating(design, excitation, model, thermal, ws)?;
+    // One cold machine and one set of coil couplings for both.
+    let (h, cold) = heated(design, excitation, model, thermal)?;
+    let hot = h.operating_point(ws)?;
+    let rating = rating(&h, &cold, thermal, ws)?;
     let demag_margin = match hot {
         Some(h) if demag.demag_samples > 0 => Some(demag_margin(
             &h.machine,
