@@ -4,7 +4,7 @@
 
 use hevis_magnetics::force::{body_force, coaxial_cylinders_force};
 use hevis_magnetics::quadrature::GaussLegendre;
-use hevis_magnetics::stack::{StackError, StackGeometry, StackMaterials, StackPair};
+use hevis_magnetics::stack::{CoilOrders, StackError, StackGeometry, StackMaterials, StackPair};
 use hevis_magnetics::{Body, MU0};
 
 fn geometry(b_over_a: f64, d_over_c: f64, e: f64) -> StackGeometry {
@@ -223,4 +223,121 @@ fn configuration_2_and_bad_geometry_are_refused() {
             "{bad:?}"
         );
     }
+}
+
+/// What the coils' quadrature order costs in accuracy. The sheet integrals are analytic, with
+/// their nearest singularity (two sheets of equal radius, or a sheet and a magnet's side, face to
+/// face) one gap away from the coil's radial build `w`, so Gauss-Legendre converges geometrically
+/// at a rate set by `w / gap`: the errors below, against order 48 (converged to about 1e-13
+/// where order 40 and 48 are compared), are the figures the README's accuracy table states for
+/// the default order 8 and for order 16 at the default 4 mm gap.
+#[test]
+fn the_coil_orders_accuracy_follows_the_build_over_the_gap() {
+    let gap = 0.004;
+    let reference_rule = GaussLegendre::new(48).unwrap();
+    let rules = [
+        (8, GaussLegendre::new(8).unwrap()),
+        (16, GaussLegendre::new(16).unwrap()),
+    ];
+    let mut worst = [[0.0f64; 2]; 3];
+    for ba in [0.05, 0.3, 0.6, 0.95] {
+        for dc in [0.05, 1.0 / 12.0, 0.3, 0.6, 0.9] {
+            for e in [0.003, 0.01, 0.025] {
+                let g = geometry(ba, dc, e);
+                let build = (g.outer_radius - g.magnet_outer_radius()) / gap;
+                let reference = StackPair::new(g, StackMaterials::default(), &reference_rule)
+                    .unwrap()
+                    .coefficients(gap);
+                for (order, rule) in &rules {
+                    let c = StackPair::new(g, StackMaterials::default(), rule)
+                        .unwrap()
+                        .coefficients(gap);
+                    let e1 = ((c.k1 - reference.k1) / reference.k1).abs();
+                    let e2 = ((c.k2 - reference.k2) / reference.k2).abs();
+                    assert!(c.f0 == reference.f0, "F0 has no coil");
+                    let band = if build <= 2.0 { 0 } else { 1 };
+                    for (k, err) in [(0, e1), (1, e2)] {
+                        if *order == 8 {
+                            worst[band][k] = worst[band][k].max(err);
+                        } else {
+                            worst[2][k] = worst[2][k].max(err);
+                        }
+                    }
+                    assert!(build <= 14.0, "b/a={ba} d/c={dc}: w/gap = {build}");
+                }
+            }
+        }
+    }
+    // Order 8: coils up to two gaps wide, then up to fourteen; order 16 up to fourteen.
+    assert!(worst[0][0] <= 2e-8 && worst[0][1] <= 2e-8, "{worst:?}");
+    assert!(worst[1][0] <= 2e-3 && worst[1][1] <= 5e-4, "{worst:?}");
+    assert!(worst[1][0] >= 1e-4, "the bound is not loose: {worst:?}");
+    assert!(worst[2][0] <= 1e-6 && worst[2][1] <= 1e-6, "{worst:?}");
+}
+
+/// The orders `StackPair::with_tolerance` chooses hold k1 and k2 to the tolerance on designs
+/// drawn at random from a box wider than the rule's calibration grid (outer radius 10-200 mm,
+/// gaps 0.3-30 mm, heights 1-50 mm), against order 64 wherever order 48 agrees with it to a
+/// hundredth of the tolerance (the reference is converged) and no order was clamped.
+#[test]
+fn coil_orders_meet_their_tolerance() {
+    let reference_rule = GaussLegendre::new(64).unwrap();
+    let check_rule = GaussLegendre::new(48).unwrap();
+    let mut state = 0x9E37_79B9_7F4A_7C15u64;
+    let mut uniform = |lo: f64, hi: f64| {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        lo + (hi - lo) * ((state >> 11) as f64 / (1u64 << 53) as f64)
+    };
+    let materials = StackMaterials {
+        awg: 40.0,
+        ..StackMaterials::default()
+    };
+    let mut checked = 0;
+    for _ in 0..150 {
+        let geometry = StackGeometry {
+            outer_radius: uniform(0.01, 0.2),
+            bore_ratio: uniform(0.02, 0.9),
+            magnet_ratio: uniform(0.02, 0.95),
+            height: uniform(0.001, 0.05),
+            iron_ratio: 0.0,
+        };
+        let gap = (uniform(0.3e-3f64.ln(), 0.03f64.ln())).exp();
+        let Ok(reference) = StackPair::new(geometry, materials, &reference_rule) else {
+            continue;
+        };
+        let exact = reference.coefficients(gap);
+        let check = StackPair::new(geometry, materials, &check_rule)
+            .unwrap()
+            .coefficients(gap);
+        for tolerance in [1e-4, 1e-6, 1e-8] {
+            let pair = StackPair::with_tolerance(geometry, materials, tolerance).unwrap();
+            let orders = pair.coil_orders(gap);
+            let converged = ((check.k1 - exact.k1) / exact.k1).abs() <= tolerance / 100.0
+                && ((check.k2 - exact.k2) / exact.k2).abs() <= tolerance / 100.0;
+            if orders.clamped || !converged {
+                continue;
+            }
+            let c = pair.coefficients(gap);
+            let e1 = ((c.k1 - exact.k1) / exact.k1).abs();
+            let e2 = ((c.k2 - exact.k2) / exact.k2).abs();
+            assert!(
+                e1 <= tolerance && e2 <= tolerance,
+                "{geometry:?} gap {gap}: {orders:?} at {tolerance}: k1 {e1:e}, k2 {e2:e}"
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 300, "only {checked} designs checked");
+    assert_eq!(
+        CoilOrders::for_tolerance(&StackGeometry::default(), 0.004, 1e-6),
+        StackPair::with_tolerance(StackGeometry::default(), StackMaterials::default(), 1e-6)
+            .unwrap()
+            .coil_orders(0.004)
+    );
+    assert!(
+        StackPair::with_tolerance(StackGeometry::default(), StackMaterials::default(), 0.0)
+            .is_err()
+    );
 }

@@ -45,6 +45,7 @@
 
 pub mod coil;
 pub mod pair;
+pub mod quadrature;
 pub mod study;
 pub mod table;
 
@@ -54,5 +55,6 @@ pub use pair::{
     Equilibrium, ForceCoefficients, StackError, StackGeometry, StackMaterials, StackPair,
     StackReport,
 };
+pub use quadrature::{CoilOrders, CoilQuadrature, MAX_COIL_TOLERANCE, MIN_COIL_TOLERANCE};
 pub use study::{EquilibriumSearch, FemFigures, StackDesign, StackMethod, StackPoint, StackStudy};
-pub use table::{StackInputs, StackMethodName, StackOutputs};
+pub use table::{CoilQuadratureName, StackInputs, StackMethodName, StackOutputs};

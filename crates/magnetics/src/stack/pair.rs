@@ -2,9 +2,10 @@
 //! the equilibrium search and every design figure (the module documentation of [`super`] gives
 //! the geometry, the equations and the defaults).
 
+use super::quadrature::{CoilOrders, MAX_COIL_TOLERANCE, MIN_COIL_TOLERANCE};
 use crate::body::{Body, Coil, Magnet};
 use crate::force::{body_force, magnet_pair_force_and_slope};
-use crate::quadrature::GaussLegendre;
+use crate::quadrature::{shared_rule, GaussLegendre};
 use crate::winding::{self, Winding, WindingError};
 use thiserror::Error;
 
@@ -41,6 +42,11 @@ pub enum StackError {
         /// Upper end (m).
         high: f64,
     },
+    /// A coil tolerance outside the calibrated range.
+    #[error(
+        "coil tolerance {0} must be in [{MIN_COIL_TOLERANCE}, {MAX_COIL_TOLERANCE}] (relative error of k1 and k2)"
+    )]
+    BadTolerance(f64),
     /// The coil window cannot be wound.
     #[error("coil: {0}")]
     Winding(#[from] WindingError),
@@ -240,7 +246,14 @@ pub struct StackPair<'a> {
     geometry: StackGeometry,
     materials: StackMaterials,
     winding: Winding,
-    rule: &'a GaussLegendre,
+    rules: CoilRules<'a>,
+}
+
+/// The coils' quadrature of a [`StackPair`]: one rule, or orders chosen at each gap.
+#[derive(Clone, Copy, Debug)]
+enum CoilRules<'a> {
+    Fixed(&'a GaussLegendre),
+    Tolerance(f64),
 }
 
 impl<'a> StackPair<'a> {
@@ -257,8 +270,58 @@ impl<'a> StackPair<'a> {
             geometry,
             materials,
             winding,
-            rule,
+            rules: CoilRules::Fixed(rule),
         })
+    }
+
+    /// Validates the design; the coils' orders are chosen at each gap for a relative error of
+    /// `tolerance` in `k1` and `k2` ([`CoilOrders::for_tolerance`]).
+    pub fn with_tolerance(
+        geometry: StackGeometry,
+        materials: StackMaterials,
+        tolerance: f64,
+    ) -> Result<StackPair<'static>, StackError> {
+        if !(MIN_COIL_TOLERANCE..=MAX_COIL_TOLERANCE).contains(&tolerance) {
+            return Err(StackError::BadTolerance(tolerance));
+        }
+        geometry.validate()?;
+        materials.validate()?;
+        let winding = super::coil::stack_winding(&geometry, &materials)?;
+        Ok(StackPair {
+            geometry,
+            materials,
+            winding,
+            rules: CoilRules::Tolerance(tolerance),
+        })
+    }
+
+    /// The coils' quadrature orders at `gap` (m).
+    pub fn coil_orders(&self, gap: f64) -> CoilOrders {
+        match self.rules {
+            CoilRules::Fixed(rule) => CoilOrders::fixed(rule.order()),
+            CoilRules::Tolerance(tolerance) => {
+                CoilOrders::for_tolerance(&self.geometry, gap, tolerance)
+            }
+        }
+    }
+
+    /// The magnet-coil and coil-coil rules at `gap`.
+    fn rules_at(&self, gap: f64) -> (&GaussLegendre, &GaussLegendre) {
+        match self.rules {
+            CoilRules::Fixed(rule) => (rule, rule),
+            CoilRules::Tolerance(_) => {
+                let orders = self.coil_orders(gap);
+                (
+                    shared_rule(orders.magnet_coil),
+                    shared_rule(orders.coil_coil),
+                )
+            }
+        }
+    }
+
+    /// The rule of the magnet-coil integrals at `gap` (the coil's field at a magnet, too).
+    pub fn magnet_coil_rule(&self, gap: f64) -> &GaussLegendre {
+        self.rules_at(gap).0
     }
 
     /// The coil winding (the same in both stacks).
@@ -310,10 +373,12 @@ impl<'a> StackPair<'a> {
     /// `F0`, `k1`, `k2` at `gap` (m).
     pub fn coefficients(&self, gap: f64) -> ForceCoefficients {
         let [m1, c1, m2, c2] = self.bodies(gap, 1.0);
-        let f0 = body_force(&m1, &m2, self.rule);
+        let (magnet_coil, coil_coil) = self.rules_at(gap);
+        // F0 has no coil: its rule is never read.
+        let f0 = body_force(&m1, &m2, magnet_coil);
         // F(M1, C2) = F(C1, M2) by the mirror symmetry of the pair.
-        let k1 = 2.0 * body_force(&m1, &c2, self.rule);
-        let k2 = body_force(&c1, &c2, self.rule);
+        let k1 = 2.0 * body_force(&m1, &c2, magnet_coil);
+        let k2 = body_force(&c1, &c2, coil_coil);
         ForceCoefficients { f0, k1, k2 }
     }
 

@@ -9,6 +9,7 @@
 //! microseconds and which lies within a few percent of the finite-element one.
 
 use super::pair::{Equilibrium, StackError, StackGeometry, StackMaterials, StackPair};
+use super::quadrature::CoilQuadrature;
 use crate::fem::stack::{StackFem, StackIron};
 use crate::fem::{FemError, StudyOptions, TopologyCache};
 use crate::quadrature::GaussLegendre;
@@ -31,10 +32,10 @@ pub struct StackDesign {
 #[derive(Clone, Debug, PartialEq)]
 pub enum StackMethod {
     /// The exact kernels (configuration 1 only), the coils' radial integrals by Gauss-Legendre
-    /// quadrature of `coil_order` points.
+    /// quadrature of a fixed order or of orders chosen for a tolerance.
     Analytic {
-        /// Quadrature points of a coil's radial integral (1 to [`crate::quadrature::MAX_ORDER`]).
-        coil_order: usize,
+        /// The coils' radial quadrature.
+        coils: CoilQuadrature,
     },
     /// Axisymmetric finite elements.
     Fem {
@@ -180,8 +181,8 @@ impl StackStudy {
         method: &StackMethod,
     ) -> Result<(), StackStudyError> {
         match method {
-            StackMethod::Analytic { coil_order } => {
-                StackPair::new(design.geometry, design.materials, self.rule(*coil_order))?;
+            StackMethod::Analytic { coils } => {
+                self.pair(design, *coils)?;
             }
             StackMethod::Fem { iron, study, .. } => {
                 self.fem(design, iron, study)?.check(design.gap)?;
@@ -197,7 +198,7 @@ impl StackStudy {
         method: &StackMethod,
     ) -> Result<StackPoint, StackStudyError> {
         match method {
-            StackMethod::Analytic { coil_order } => Ok(self.analytic(design, *coil_order)?),
+            StackMethod::Analytic { coils } => Ok(self.analytic(design, *coils)?),
             StackMethod::Fem {
                 iron,
                 study,
@@ -207,8 +208,28 @@ impl StackStudy {
         }
     }
 
-    fn analytic(&self, design: &StackDesign, coil_order: usize) -> Result<StackPoint, StackError> {
-        let pair = StackPair::new(design.geometry, design.materials, self.rule(coil_order))?;
+    /// The analytic pair of `design` with the coils' quadrature `coils`.
+    fn pair(
+        &self,
+        design: &StackDesign,
+        coils: CoilQuadrature,
+    ) -> Result<StackPair<'static>, StackError> {
+        match coils {
+            CoilQuadrature::Order(order) => {
+                StackPair::new(design.geometry, design.materials, self.rule(order))
+            }
+            CoilQuadrature::Tolerance(tolerance) => {
+                StackPair::with_tolerance(design.geometry, design.materials, tolerance)
+            }
+        }
+    }
+
+    fn analytic(
+        &self,
+        design: &StackDesign,
+        coils: CoilQuadrature,
+    ) -> Result<StackPoint, StackError> {
+        let pair = self.pair(design, coils)?;
         let r = pair.report(design.gap, design.current);
         Ok(StackPoint {
             force: r.force,

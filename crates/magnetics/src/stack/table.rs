@@ -8,6 +8,7 @@
 
 use super::coil::stack_coil_network;
 use super::pair::{StackGeometry, StackMaterials};
+use super::quadrature::{CoilOrders, CoilQuadrature, MAX_COIL_TOLERANCE, MIN_COIL_TOLERANCE};
 use super::study::{EquilibriumSearch, StackDesign, StackMethod, StackStudy};
 use crate::body::Body;
 use crate::demag;
@@ -31,6 +32,15 @@ pub enum StackMethodName {
     /// Axisymmetric finite elements.
     #[choice(describe = "finite-element")]
     Fem,
+}
+
+/// How the coils' radial integrals are discretised ([`CoilQuadrature`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Choice)]
+pub enum CoilQuadratureName {
+    /// One Gauss-Legendre order, `coil_order`.
+    Order,
+    /// Orders chosen per design point for `coil_tolerance`.
+    Tolerance,
 }
 
 /// The law of the finite elements' iron.
@@ -150,12 +160,21 @@ pub struct StackInputs {
         domain = Domain::positive_up_to(DENSITY_KG_PER_M3)
     )]
     pub copper_density: f64,
-    /// Gauss-Legendre order of the coils' radial integrals
+    /// Gauss-Legendre order of the coils' radial integrals (coil_quadrature order)
     #[input(
         default = DEFAULT_COIL_ORDER as f64,
         domain = Domain::closed(1.0, MAX_ORDER as f64).integers()
     )]
     pub coil_order: usize,
+    /// the coils' radial quadrature: order (coil_order points) or tolerance (orders chosen per point for coil_tolerance)
+    #[input(default = "order")]
+    pub coil_quadrature: CoilQuadratureName,
+    /// relative error of k1 and k2 the coils' orders are chosen for (coil_quadrature tolerance)
+    #[input(
+        default = 1e-6,
+        domain = Domain::closed(MIN_COIL_TOLERANCE, MAX_COIL_TOLERANCE)
+    )]
+    pub coil_tolerance: f64,
     /// analytic (configuration 1, exact kernels) or fem (finite elements: iron, configuration 2)
     #[input(default = "analytic")]
     pub model: StackMethodName,
@@ -242,7 +261,7 @@ impl StackInputs {
         };
         let method = match self.model {
             StackMethodName::Analytic => StackMethod::Analytic {
-                coil_order: self.coil_order,
+                coils: self.coil_quadrature(),
             },
             StackMethodName::Fem => StackMethod::Fem {
                 iron: StackIron {
@@ -265,6 +284,16 @@ impl StackInputs {
             },
         };
         (design, method)
+    }
+}
+
+impl StackInputs {
+    /// The coils' quadrature these inputs name.
+    pub fn coil_quadrature(&self) -> CoilQuadrature {
+        match self.coil_quadrature {
+            CoilQuadratureName::Order => CoilQuadrature::Order(self.coil_order),
+            CoilQuadratureName::Tolerance => CoilQuadrature::Tolerance(self.coil_tolerance),
+        }
     }
 }
 
@@ -454,7 +483,13 @@ impl Study for StackStudy {
         out.force_variation_continuous =
             2.0 * p.k1 * thermal::remanence_factor(housing) * continuous;
         if x.demag.demag_samples > 0 {
-            let rule = crate::quadrature::shared_rule(x.coil_order);
+            // The coil's field at the magnet integrates the same sheets as k1: its order.
+            let rule = crate::quadrature::shared_rule(match x.coil_quadrature() {
+                CoilQuadrature::Order(order) => order,
+                CoilQuadrature::Tolerance(tolerance) => {
+                    CoilOrders::for_tolerance(&design.geometry, x.gap, tolerance).magnet_coil
+                }
+            });
             match super::pair::StackPair::new(design.geometry, design.materials, rule) {
                 Ok(pair) => {
                     let bodies = pair.bodies(x.gap, -x.imax);
