@@ -167,7 +167,7 @@ pub struct StackInputs {
     )]
     pub coil_order: usize,
     /// the coils' radial quadrature: order (coil_order points) or tolerance (orders chosen per point for coil_tolerance)
-    #[input(default = "order")]
+    #[input(default = "tolerance")]
     pub coil_quadrature: CoilQuadratureName,
     /// relative error of k1 and k2 the coils' orders are chosen for (coil_quadrature tolerance)
     #[input(
