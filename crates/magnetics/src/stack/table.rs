@@ -633,7 +633,7 @@ mod tests {
                 "current_A"
             ]
         );
-        assert_eq!(StackInputs::LEN, 37);
+        assert_eq!(StackInputs::LEN, 39);
         assert_eq!(StackOutputs::TABLE.len(), 30);
     }
 }
