@@ -54,8 +54,9 @@
 //!   among several integrals of one modulus.
 //!
 //! Measured beside `ellip::cel` on the benchmark's random inputs (`benches/kernels.rs`): the
-//! scalar `cel` 1.2-1.35x faster on an idle machine (about 1.05-1.1x under heavy load, in the
-//! former `x86-64-v3` build as in this one), [`cel_batch`] 8.7x on the AVX-512 path, 4.1x on
+//! scalar `cel` 1.2-1.35x faster on an idle machine of the earlier kind (about 1.05-1.1x under
+//! heavy load, in the former `x86-64-v3` build as in this one) and 1.01-1.05x on an idle AMD Zen 5,
+//! whose square root and divider leave `ellip::cel`'s divisions less to lose, [`cel_batch`] 8.7x on the AVX-512 path, 4.1x on
 //! AVX2 and 2.6x portable (one run, see [`crate::simd`] for the paths). The scalar kernel is bound by the
 //! latency of its chain of four dependent square roots and by the FMA work of the steps, not by
 //! the divider any more; a 2x scalar gain would need fewer dependent square roots.
