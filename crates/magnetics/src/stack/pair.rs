@@ -263,6 +263,14 @@ impl<'a> StackPair<'a> {
         materials: StackMaterials,
         rule: &'a GaussLegendre,
     ) -> Result<Self, StackError> {
+        Self::validated(geometry, materials, CoilRules::Fixed(rule))
+    }
+
+    fn validated(
+        geometry: StackGeometry,
+        materials: StackMaterials,
+        rules: CoilRules<'a>,
+    ) -> Result<Self, StackError> {
         geometry.validate()?;
         materials.validate()?;
         let winding = super::coil::stack_winding(&geometry, &materials)?;
@@ -270,7 +278,7 @@ impl<'a> StackPair<'a> {
             geometry,
             materials,
             winding,
-            rules: CoilRules::Fixed(rule),
+            rules,
         })
     }
 
@@ -284,15 +292,7 @@ impl<'a> StackPair<'a> {
         if !(MIN_COIL_TOLERANCE..=MAX_COIL_TOLERANCE).contains(&tolerance) {
             return Err(StackError::BadTolerance(tolerance));
         }
-        geometry.validate()?;
-        materials.validate()?;
-        let winding = super::coil::stack_winding(&geometry, &materials)?;
-        Ok(StackPair {
-            geometry,
-            materials,
-            winding,
-            rules: CoilRules::Tolerance(tolerance),
-        })
+        StackPair::validated(geometry, materials, CoilRules::Tolerance(tolerance))
     }
 
     /// The coils' quadrature orders at `gap` (m).
