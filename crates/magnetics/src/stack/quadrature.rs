@@ -12,14 +12,15 @@
 //! `n ≈ 3 + B L sqrt(w / z) / (1 + 0.1 log2(1 + e / z))` (`e` the stack height, whose faces
 //! farther off soften the kernel's near-singular part). A fixed order is therefore too coarse for
 //! a thick coil at a small gap and wasted on a thin one: at the default 4 mm gap order 8 holds
-//! `k1` to 2e-8 for coils up to two gaps wide but only to 1.4e-3 at fourteen, and to 7e-3 at a
-//! 1 mm gap (`tests/stack.rs`).
+//! `k1` to 2e-8 for coils up to two gaps wide but only to 1.4e-3 at fourteen (`tests/stack.rs`),
+//! and to 7e-3 at a 1 mm gap.
 //!
 //! # The rule
 //! [`CoilOrders::for_tolerance`] takes `B = 0.85` for `k1` and `B = 0.72` for `k2`: the
 //! smallest constants that met every tolerance from 1e-4 to 1e-10 on a calibration grid of
 //! 1800 designs (`b/a` 0.03-0.9, `d/c` 0.03-0.8, `e` 2-30 mm, gaps 0.5-16 mm, outer radii
-//! 20-150 mm) against order 64, raised by about 5 %. `k2` costs `3 n²` Landen moduli and `k1`
+//! 20-150 mm) against order 64 (`scripts/calibrate_coil_orders.py`: 0.815 and 0.685), raised by
+//! about 5 %. `k2` costs `3 n²` Landen moduli and `k1`
 //! `6 n`, so the two orders are chosen separately. Tested on designs drawn at random from a
 //! wider box (`tests/stack.rs`, `coil_orders_meet_their_tolerance`).
 //!
