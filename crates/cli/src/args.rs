@@ -394,9 +394,13 @@ pub struct StackForceArgs {
     /// Copper fill factor of the coil window.
     #[arg(long, default_value_t = StackMaterials::default().fill_factor)]
     pub fill_factor: f64,
-    /// Gauss-Legendre order of the coils' radial integrals.
-    #[arg(long, default_value_t = hevis_magnetics::force::DEFAULT_COIL_ORDER)]
-    pub coil_order: usize,
+    /// A fixed Gauss-Legendre order of the coils' radial integrals [default: orders chosen at each
+    /// gap for --coil-tolerance].
+    #[arg(long)]
+    pub coil_order: Option<usize>,
+    /// Relative error of k1 and k2 the coils' orders are chosen for (without --coil-order).
+    #[arg(long, default_value_t = hevis_magnetics::stack::DEFAULT_COIL_TOLERANCE)]
+    pub coil_tolerance: f64,
     /// Smallest gap of the grid (mm).
     #[arg(long, default_value_t = 3.0)]
     pub gap_min_mm: f64,

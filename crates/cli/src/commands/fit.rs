@@ -5,7 +5,9 @@ use crate::UsageError;
 use anyhow::Result;
 use hevis_dynamics::stack_force::{fit_stack, linspace};
 use hevis_magnetics::quadrature::GaussLegendre;
-use hevis_magnetics::stack::{StackGeometry, StackMaterials, StackPair};
+use hevis_magnetics::stack::{
+    StackGeometry, StackMaterials, StackPair, MAX_COIL_TOLERANCE, MIN_COIL_TOLERANCE,
+};
 use hevis_sweep::sink::series::{Field, Table};
 use hevis_sweep::sink::AtomicFile;
 use std::io::Write;
@@ -44,8 +46,12 @@ pub fn stack_force(a: &StackForceArgs, out: &mut impl Write, err: &mut impl Writ
         ))
         .into());
     }
-    let rule = GaussLegendre::new(a.coil_order)
-        .map_err(|e| UsageError(format!("--coil-order {}: {e}", a.coil_order)))?;
+    let rule = a
+        .coil_order
+        .map(|order| {
+            GaussLegendre::new(order).map_err(|e| UsageError(format!("--coil-order {order}: {e}")))
+        })
+        .transpose()?;
     let geometry = StackGeometry {
         outer_radius: a.c_mm * MM,
         bore_ratio: a.d_over_c,
@@ -59,7 +65,19 @@ pub fn stack_force(a: &StackForceArgs, out: &mut impl Write, err: &mut impl Writ
         fill_factor: a.fill_factor,
         ..StackMaterials::default()
     };
-    let pair = StackPair::new(geometry, materials, &rule).map_err(|e| {
+    let tolerances = MIN_COIL_TOLERANCE..=MAX_COIL_TOLERANCE;
+    if rule.is_none() && !tolerances.contains(&a.coil_tolerance) {
+        return Err(UsageError(format!(
+            "--coil-tolerance {}: must be in [{MIN_COIL_TOLERANCE}, {MAX_COIL_TOLERANCE}]",
+            a.coil_tolerance
+        ))
+        .into());
+    }
+    let pair = match &rule {
+        Some(rule) => StackPair::new(geometry, materials, rule),
+        None => StackPair::with_tolerance(geometry, materials, a.coil_tolerance),
+    }
+    .map_err(|e| {
         UsageError(format!(
             "--b-over-a {} --d-over-c {} --e-mm {} --c-mm {} --brem-T {} --awg {} --fill-factor {}: {e}",
             a.b_over_a, a.d_over_c, a.e_mm, a.c_mm, a.brem_t, a.awg, a.fill_factor

@@ -55,6 +55,8 @@ pub use pair::{
     Equilibrium, ForceCoefficients, StackError, StackGeometry, StackMaterials, StackPair,
     StackReport,
 };
-pub use quadrature::{CoilOrders, CoilQuadrature, MAX_COIL_TOLERANCE, MIN_COIL_TOLERANCE};
+pub use quadrature::{
+    CoilOrders, CoilQuadrature, DEFAULT_COIL_TOLERANCE, MAX_COIL_TOLERANCE, MIN_COIL_TOLERANCE,
+};
 pub use study::{EquilibriumSearch, FemFigures, StackDesign, StackMethod, StackPoint, StackStudy};
 pub use table::{CoilQuadratureName, StackInputs, StackMethodName, StackOutputs};

@@ -54,6 +54,8 @@ pub struct CoilOrders {
     pub clamped: bool,
 }
 
+/// The default relative error of `k1` and `k2` the coils' orders are chosen for.
+pub const DEFAULT_COIL_TOLERANCE: f64 = 1e-6;
 /// The smallest relative tolerance [`CoilOrders::for_tolerance`] is calibrated for.
 pub const MIN_COIL_TOLERANCE: f64 = 1e-10;
 /// The largest relative tolerance [`CoilOrders::for_tolerance`] is calibrated for.

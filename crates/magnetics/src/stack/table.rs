@@ -8,7 +8,9 @@
 
 use super::coil::stack_coil_network;
 use super::pair::{StackGeometry, StackMaterials};
-use super::quadrature::{CoilOrders, CoilQuadrature, MAX_COIL_TOLERANCE, MIN_COIL_TOLERANCE};
+use super::quadrature::{
+    CoilOrders, CoilQuadrature, DEFAULT_COIL_TOLERANCE, MAX_COIL_TOLERANCE, MIN_COIL_TOLERANCE,
+};
 use super::study::{EquilibriumSearch, StackDesign, StackMethod, StackStudy};
 use crate::body::Body;
 use crate::demag;
@@ -171,7 +173,7 @@ pub struct StackInputs {
     pub coil_quadrature: CoilQuadratureName,
     /// relative error of k1 and k2 the coils' orders are chosen for (coil_quadrature tolerance)
     #[input(
-        default = 1e-6,
+        default = DEFAULT_COIL_TOLERANCE,
         domain = Domain::closed(MIN_COIL_TOLERANCE, MAX_COIL_TOLERANCE)
     )]
     pub coil_tolerance: f64,
