@@ -20,9 +20,9 @@
 //! smallest constants that met every tolerance from 1e-4 to 1e-10 on a calibration grid of
 //! 1800 designs (`b/a` 0.03-0.9, `d/c` 0.03-0.8, `e` 2-30 mm, gaps 0.5-16 mm, outer radii
 //! 20-150 mm) against order 64 (`scripts/calibrate_coil_orders.py`: 0.815 and 0.685), raised by
-//! about 5 %. `k2` costs `3 n²` Landen moduli and `k1`
-//! `6 n`, so the two orders are chosen separately. Tested on designs drawn at random from a
-//! wider box (`tests/stack.rs`, `coil_orders_meet_their_tolerance`).
+//! about 5 %. `k2` costs `3 n²` Landen moduli and `k1` `6 n`, so the two orders are chosen
+//! separately. Tested on designs drawn at random from a wider box (`tests/stack.rs`,
+//! `coil_orders_meet_their_tolerance`).
 //!
 //! # Domain
 //! Orders are clamped to `2..=`[`MAX_ORDER`]; where the rule asks for more (`w / z` above about
