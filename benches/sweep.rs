@@ -16,7 +16,8 @@ use std::hint::black_box;
 /// The columns of an analytic stack sweep.
 const ANALYTIC: &[&str] = &["analytic"];
 
-/// One stack design point: F0, k1 and k2 at one gap, thick coils at the default order.
+/// One stack design point: F0, k1 and k2 at one gap, thick coils at the fixed order 8 and at
+/// the orders the default tolerance chooses.
 fn bench_design_point(c: &mut Criterion) {
     let rule = GaussLegendre::new(hevis::magnetics::force::DEFAULT_COIL_ORDER).unwrap();
     let pair = StackPair::new(StackGeometry::default(), StackMaterials::default(), &rule).unwrap();
@@ -26,6 +27,19 @@ fn bench_design_point(c: &mut Criterion) {
     });
     group.bench_function("full design point (report)", |b| {
         b.iter(|| pair.report(black_box(0.004), 1.0))
+    });
+    // The default quadrature: the coils' orders chosen for 1e-6 (13 and 11 points here).
+    let tolerant = StackPair::with_tolerance(
+        StackGeometry::default(),
+        StackMaterials::default(),
+        hevis::magnetics::stack::DEFAULT_COIL_TOLERANCE,
+    )
+    .unwrap();
+    group.bench_function("coefficients (F0, k1, k2) at 4 mm, orders for 1e-6", |b| {
+        b.iter(|| tolerant.coefficients(black_box(0.004)))
+    });
+    group.bench_function("full design point (report), orders for 1e-6", |b| {
+        b.iter(|| tolerant.report(black_box(0.004), 1.0))
     });
     group.finish();
 }
