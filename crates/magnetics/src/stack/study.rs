@@ -9,7 +9,7 @@
 //! microseconds and which lies within a few percent of the finite-element one.
 
 use super::pair::{Equilibrium, StackError, StackGeometry, StackMaterials, StackPair};
-use super::quadrature::CoilQuadrature;
+use super::quadrature::{CoilOrders, CoilQuadrature};
 use crate::fem::stack::{StackFem, StackIron};
 use crate::fem::{FemError, StudyOptions, TopologyCache};
 use crate::quadrature::GaussLegendre;
@@ -116,6 +116,8 @@ pub struct StackPoint {
     pub mass: f64,
     /// Force variation per kilogram of active mass (N/kg).
     pub force_variation_per_kg: f64,
+    /// The coils' quadrature orders at the gap (the analytic method).
+    pub coil_orders: Option<CoilOrders>,
     /// What only the finite elements give.
     pub fem: Option<FemFigures>,
 }
@@ -251,6 +253,7 @@ impl StackStudy {
             iron_mass: 0.0,
             mass: r.mass,
             force_variation_per_kg: r.force_variation_per_kg,
+            coil_orders: Some(pair.coil_orders(design.gap)),
             fem: None,
         })
     }
@@ -304,6 +307,7 @@ impl StackStudy {
             iron_mass: report.iron_mass,
             mass,
             force_variation_per_kg: report.force_variation.value / mass,
+            coil_orders: None,
             fem: Some(FemFigures {
                 force_error: report.force.error,
                 f0_error: report.f0.error,

@@ -373,6 +373,12 @@ pub struct StackOutputs {
     /// H_cJ at the housing temperature of continuous duty minus the largest reverse field in the bottom magnet (its own, the other magnet's, both coils' at -imax; sampled inside, --demag-samples); negative = irreversible loss; empty when not computed
     #[output(unit = "kA/m", name = "demag_margin_kA_per_m")]
     pub demag_margin: Option<f64>,
+    /// Gauss-Legendre points of the coil integrals of k1 (analytic; 64 where coil_tolerance asked for more and is not guaranteed)
+    #[output(methods = "analytic")]
+    pub k1_coil_order: Option<usize>,
+    /// Gauss-Legendre points of the coil integral of k2 (analytic; 64 where coil_tolerance asked for more and is not guaranteed)
+    #[output(methods = "analytic")]
+    pub k2_coil_order: Option<usize>,
     /// mesh-refinement estimate of force_N's error (fem)
     #[output(unit = "N", methods = "fem")]
     pub force_err: Option<f64>,
@@ -453,6 +459,8 @@ impl Study for StackStudy {
         out.force0 = p.f0;
         out.k1 = p.k1;
         out.k2 = p.k2;
+        out.k1_coil_order = p.coil_orders.map(|o| o.magnet_coil);
+        out.k2_coil_order = p.coil_orders.map(|o| o.coil_coil);
         out.force_variation = p.force_variation;
         out.turns = p.turns;
         out.coil_resistance = p.coil_resistance;
@@ -636,6 +644,6 @@ mod tests {
             ]
         );
         assert_eq!(StackInputs::LEN, 39);
-        assert_eq!(StackOutputs::TABLE.len(), 30);
+        assert_eq!(StackOutputs::TABLE.len(), 32);
     }
 }
