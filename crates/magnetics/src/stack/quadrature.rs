@@ -27,8 +27,8 @@
 //! # Domain
 //! Orders are clamped to `2..=`[`MAX_ORDER`]; where the rule asks for more (`w / z` above about
 //! 200 at 1e-6: a thick coil less than a quarter of a millimetre from its mirror image) the
-//! tolerance is not guaranteed, and [`CoilOrders::clamped`] says so. `F0` has no coil and needs
-//! no order.
+//! tolerance is not guaranteed, and [`CoilOrders::clamped`] says so (in a sweep, the
+//! `k1_coil_order` and `k2_coil_order` columns read 64). `F0` has no coil and needs no order.
 
 use super::pair::StackGeometry;
 use crate::quadrature::MAX_ORDER;
