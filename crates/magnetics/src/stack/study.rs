@@ -211,7 +211,7 @@ impl StackStudy {
     }
 
     /// The analytic pair of `design` with the coils' quadrature `coils`.
-    fn pair(
+    pub(super) fn pair(
         &self,
         design: &StackDesign,
         coils: CoilQuadrature,

@@ -9,7 +9,7 @@
 use super::coil::stack_coil_network;
 use super::pair::{StackGeometry, StackMaterials};
 use super::quadrature::{
-    CoilOrders, CoilQuadrature, DEFAULT_COIL_TOLERANCE, MAX_COIL_TOLERANCE, MIN_COIL_TOLERANCE,
+    CoilQuadrature, DEFAULT_COIL_TOLERANCE, MAX_COIL_TOLERANCE, MIN_COIL_TOLERANCE,
 };
 use super::study::{EquilibriumSearch, StackDesign, StackMethod, StackStudy};
 use crate::body::Body;
@@ -493,15 +493,10 @@ impl Study for StackStudy {
         out.force_variation_continuous =
             2.0 * p.k1 * thermal::remanence_factor(housing) * continuous;
         if x.demag.demag_samples > 0 {
-            // The coil's field at the magnet integrates the same sheets as k1: its order.
-            let rule = crate::quadrature::shared_rule(match x.coil_quadrature() {
-                CoilQuadrature::Order(order) => order,
-                CoilQuadrature::Tolerance(tolerance) => {
-                    CoilOrders::for_tolerance(&design.geometry, x.gap, tolerance).magnet_coil
-                }
-            });
-            match super::pair::StackPair::new(design.geometry, design.materials, rule) {
+            match self.pair(&design, x.coil_quadrature()) {
                 Ok(pair) => {
+                    // The coil's field at the magnet integrates the same sheets as k1: its rule.
+                    let rule = pair.magnet_coil_rule(x.gap);
                     let bodies = pair.bodies(x.gap, -x.imax);
                     if let Body::Magnet(magnet) = bodies[0] {
                         let grade = x.demag.grade();
